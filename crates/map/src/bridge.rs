@@ -1,0 +1,210 @@
+//! Bridging waypoints: the fix that makes the waypoint graph connected.
+//!
+//! A straight reading of TMG (k-means waypoints, edges only between waypoints that see each
+//! other within sigma_max) leaves rooms cut off at their doors: the nearest waypoints on the two
+//! sides of a door are rarely in line of sight. Here every cell of the reachable safe set is
+//! labelled with its geodesically nearest waypoint by one multi-source Dijkstra (a geodesic
+//! Voronoi partition), where steps near walls cost more so that paths run through the middle of
+//! doors. Where two labels from different graph components touch, the two shortest paths meet:
+//! that is a candidate bridge. A minimum spanning tree over components keeps the cheapest
+//! bridges, and along each bridge path new waypoints are placed greedily, each at the farthest
+//! path cell still in line of sight of the previous one and within sigma_max. Path cells are
+//! safe cells, so every new waypoint keeps D >= sigma_min, and consecutive path cells are
+//! 8-neighbours, so the placement always advances.
+
+use std::collections::HashMap;
+
+use crate::bresenham::line_is_clear;
+
+/// Inputs of a bridging pass, all on the grid (cells, row-major from the bottom).
+pub struct BridgeInput<'a> {
+    /// Grid width.
+    pub width: usize,
+    /// Grid height.
+    pub height: usize,
+    /// Cells the robot can stand on (the reachable safe set).
+    pub reachable: &'a [bool],
+    /// Cells that block sight (occupied or unknown).
+    pub blocked: &'a [bool],
+    /// Clearance D in cells.
+    pub clearance: &'a [f32],
+    /// sigma_min in cells.
+    pub sigma_min: f32,
+    /// sigma_max in cells.
+    pub sigma_max: f32,
+    /// Cell of every waypoint.
+    pub waypoints: &'a [(usize, usize)],
+    /// Graph component of every waypoint.
+    pub component: &'a [usize],
+}
+
+/// New waypoints (cells) that connect all components, and the bridges used (as waypoint index
+/// pairs of the two ends).
+#[derive(Debug, Default)]
+pub struct Bridges {
+    /// Cells of the waypoints to add.
+    pub new_waypoints: Vec<(usize, usize)>,
+    /// For each bridge: the existing waypoints it joins.
+    pub joined: Vec<(usize, usize)>,
+}
+
+const DIRS: [(i64, i64, u32); 8] = [
+    (1, 0, 10),
+    (-1, 0, 10),
+    (0, 1, 10),
+    (0, -1, 10),
+    (1, 1, 14),
+    (-1, 1, 14),
+    (1, -1, 14),
+    (-1, -1, 14),
+];
+
+/// Finds the bridges and the waypoints to place along them.
+pub fn bridge_components(inp: &BridgeInput) -> Bridges {
+    let (w, h) = (inp.width, inp.height);
+    let n = w * h;
+    // Clearance weight: 1 at sigma_min + ramp and beyond, up to 5 right at sigma_min.
+    let ramp = (0.5 * inp.sigma_max / 3.0).max(1.0);
+    let weight: Vec<u32> = inp
+        .clearance
+        .iter()
+        .map(|&d| 1 + (4.0 * (1.0 - (d - inp.sigma_min) / ramp).clamp(0.0, 1.0)).round() as u32)
+        .collect();
+    let mut dist = vec![u32::MAX; n];
+    let mut src = vec![u32::MAX; n];
+    let mut parent = vec![u8::MAX; n];
+    // Dial's algorithm: step costs are at most 14 * 5.
+    let buckets_len = 14 * 5 + 1;
+    let mut buckets: Vec<Vec<u32>> = vec![Vec::new(); buckets_len];
+    let mut pending = 0usize;
+    for (i, &(x, y)) in inp.waypoints.iter().enumerate() {
+        let c = y * w + x;
+        if inp.reachable[c] && dist[c] != 0 {
+            dist[c] = 0;
+            src[c] = i as u32;
+            buckets[0].push(c as u32);
+            pending += 1;
+        }
+    }
+    let mut d = 0u32;
+    while pending > 0 {
+        let slot = d as usize % buckets_len;
+        while let Some(c) = buckets[slot].pop() {
+            pending -= 1;
+            let c = c as usize;
+            if dist[c] != d {
+                continue;
+            }
+            let (x, y) = ((c % w) as i64, (c / w) as i64);
+            for (k, &(dx, dy, base)) in DIRS.iter().enumerate() {
+                let (nx, ny) = (x + dx, y + dy);
+                if nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
+                    continue;
+                }
+                let j = ny as usize * w + nx as usize;
+                if !inp.reachable[j] {
+                    continue;
+                }
+                let nd = d + base * weight[j];
+                if nd < dist[j] {
+                    dist[j] = nd;
+                    src[j] = src[c];
+                    parent[j] = k as u8;
+                    buckets[nd as usize % buckets_len].push(j as u32);
+                    pending += 1;
+                }
+            }
+        }
+        d += 1;
+    }
+    // Candidate bridges: touching cells whose nearest waypoints lie in different components.
+    let mut best: HashMap<(usize, usize), (u64, usize, usize)> = HashMap::new();
+    for c in 0..n {
+        if src[c] == u32::MAX {
+            continue;
+        }
+        let (x, y) = ((c % w) as i64, (c / w) as i64);
+        for &(dx, dy, base) in &DIRS[..] {
+            if (dy, dx) <= (0, 0) {
+                continue; // each unordered neighbour pair once
+            }
+            let (nx, ny) = (x + dx, y + dy);
+            if nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
+                continue;
+            }
+            let j = ny as usize * w + nx as usize;
+            if src[j] == u32::MAX {
+                continue;
+            }
+            let (ca, cb) = (
+                inp.component[src[c] as usize],
+                inp.component[src[j] as usize],
+            );
+            if ca == cb {
+                continue;
+            }
+            let cost = dist[c] as u64 + dist[j] as u64 + (base * weight[j]) as u64;
+            let key = (ca.min(cb), ca.max(cb));
+            let e = best.entry(key).or_insert((u64::MAX, 0, 0));
+            if (cost, c, j) < *e {
+                *e = (cost, c, j);
+            }
+        }
+    }
+    let mut candidates: Vec<((usize, usize), (u64, usize, usize))> = best.into_iter().collect();
+    candidates.sort_by_key(|&(key, (cost, a, b))| (cost, key, a, b));
+    let ncomp = inp.component.iter().copied().max().map_or(0, |m| m + 1);
+    let mut uf: Vec<usize> = (0..ncomp).collect();
+    fn find(uf: &mut [usize], mut a: usize) -> usize {
+        while uf[a] != a {
+            uf[a] = uf[uf[a]];
+            a = uf[a];
+        }
+        a
+    }
+    let mut out = Bridges::default();
+    for ((ca, cb), (_, a, b)) in candidates {
+        let (ra, rb) = (find(&mut uf, ca), find(&mut uf, cb));
+        if ra == rb {
+            continue;
+        }
+        uf[ra] = rb;
+        let trace = |mut c: usize| {
+            let mut cells = vec![c];
+            while parent[c] != u8::MAX {
+                let (dx, dy, _) = DIRS[parent[c] as usize];
+                let (x, y) = ((c % w) as i64 - dx, (c / w) as i64 - dy);
+                c = y as usize * w + x as usize;
+                cells.push(c);
+            }
+            cells
+        };
+        let mut path = trace(a);
+        path.reverse();
+        path.extend(trace(b));
+        let cells: Vec<(usize, usize)> = path.iter().map(|&c| (c % w, c / w)).collect();
+        out.new_waypoints.extend(place_along(&cells, inp));
+        out.joined.push((src[a] as usize, src[b] as usize));
+    }
+    out
+}
+
+/// Greedy placement along a path from one waypoint (first cell) to another (last cell).
+fn place_along(path: &[(usize, usize)], inp: &BridgeInput) -> Vec<(usize, usize)> {
+    let within = |a: (usize, usize), b: (usize, usize)| {
+        let d2 = (a.0 as f64 - b.0 as f64).powi(2) + (a.1 as f64 - b.1 as f64).powi(2);
+        d2 <= (inp.sigma_max as f64).powi(2) && line_is_clear(inp.blocked, inp.width, a, b)
+    };
+    let last = path.len() - 1;
+    let mut anchor = 0usize;
+    let mut placed = Vec::new();
+    while !within(path[anchor], path[last]) {
+        let mut next = anchor + 1;
+        while next < last && within(path[anchor], path[next + 1]) {
+            next += 1;
+        }
+        placed.push(path[next]);
+        anchor = next;
+    }
+    placed
+}
