@@ -110,6 +110,12 @@ fn known_window(grid: &OccupancyGrid) -> [f64; 4] {
 }
 
 const PAD: i32 = 8;
+const LEGEND_ROW: u32 = 18;
+
+/// Legend columns for a landscape map: three, more when there are many regions.
+fn legend_columns(n_regions: usize) -> usize {
+    n_regions.div_ceil(8).clamp(3, 6)
+}
 const TITLE_H: i32 = 26;
 
 fn layout(window: [f64; 4], n_regions: usize, max_side: u32) -> Layout {
@@ -134,9 +140,9 @@ fn layout(window: [f64; 4], n_regions: usize, max_side: u32) -> Layout {
         }
     } else {
         // Landscape: legend below, regions in columns.
-        let cols = 3;
+        let cols = legend_columns(n_regions);
         let rows = n_regions.div_ceil(cols).max(1) as u32;
-        let legend_h = 20 * rows + 70;
+        let legend_h = LEGEND_ROW * rows + 100;
         let scale_w = (side - (2 * PAD) as f64) / mw;
         let scale_h = (side - (3 * PAD + TITLE_H) as f64 - legend_h as f64) / mh;
         let scale = scale_w.min(scale_h);
@@ -437,14 +443,19 @@ fn draw_legend(
     // Regions.
     draw_text_mut(img, TEXT, lx + 2, y, fs, bold, "Regions");
     y += 18;
-    let (cols, col_w) = if portrait {
-        (1, lw as i32)
+    let n = graph.regions.len() as i32;
+    let cols = if portrait {
+        // As many columns as it takes to fit the legend's height.
+        let rows_fit = ((lay.legend.3 as i32 - (y - ly)) / LEGEND_ROW as i32).max(1);
+        (n + rows_fit - 1) / rows_fit
     } else {
-        (3, lw as i32 / 3)
-    };
+        legend_columns(graph.regions.len()) as i32
+    }
+    .max(1);
+    let col_w = lw as i32 / cols;
     for (i, r) in graph.regions.iter().enumerate() {
         let (col, row) = (i as i32 % cols, i as i32 / cols);
-        let (x, yy) = (lx + 2 + col * col_w, y + row * 20);
+        let (x, yy) = (lx + 2 + col * col_w, y + row * LEGEND_ROW as i32);
         let [a, b, cc] = region_color(i);
         draw_filled_rect_mut(img, Rect::at(x, yy + 2).of_size(14, 13), Rgb([a, b, cc]));
         let name = truncate_to(font, fs, &r.name, col_w - 26);
