@@ -37,7 +37,7 @@ enum Command {
 #[derive(Subcommand)]
 enum MapCommand {
     /// Build the waypoint graph and its visual prompt (waypoint_map.png, graph.json, map.yaml/pgm).
-    Build(BuildArgs),
+    Build(Box<BuildArgs>),
     /// Print the summary of a built waypoint map.
     Show {
         /// Folder written by `map build`.
@@ -130,7 +130,7 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Map(MapCommand::Build(args)) => build(args),
+        Command::Map(MapCommand::Build(args)) => build(*args),
         Command::Map(MapCommand::Show { dir }) => show(&dir),
     }
 }

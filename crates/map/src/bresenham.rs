@@ -47,6 +47,13 @@ pub fn line(a: (i64, i64), b: (i64, i64), mut visit: impl FnMut(i64, i64) -> boo
 /// assert!(line_is_clear(&blocked, 3, (0, 0), (2, 0)));
 /// ```
 pub fn line_is_clear(blocked: &[bool], width: usize, a: (usize, usize), b: (usize, usize)) -> bool {
+    // Bresenham breaks ties by direction; always trace from the smaller cell so that the answer
+    // for (a, b) and (b, a) is the same.
+    let (a, b) = if (a.1, a.0) <= (b.1, b.0) {
+        (a, b)
+    } else {
+        (b, a)
+    };
     let height = blocked.len() / width.max(1);
     line(
         (a.0 as i64, a.1 as i64),
@@ -64,6 +71,25 @@ pub fn line_is_clear(blocked: &[bool], width: usize, a: (usize, usize), b: (usiz
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn line_of_sight_is_symmetric() {
+        let mut state = 99u64;
+        let blocked: Vec<bool> = (0..40 * 40)
+            .map(|_| {
+                state = state.wrapping_mul(6364136223846793005).wrapping_add(1);
+                (state >> 33).is_multiple_of(7)
+            })
+            .collect();
+        for a in [(0, 0), (3, 17), (39, 2), (20, 20)] {
+            for b in [(5, 6), (38, 39), (1, 30), (21, 2)] {
+                assert_eq!(
+                    line_is_clear(&blocked, 40, a, b),
+                    line_is_clear(&blocked, 40, b, a)
+                );
+            }
+        }
+    }
 
     #[test]
     fn symmetric_endpoints_and_eight_connected() {

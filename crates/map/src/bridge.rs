@@ -48,6 +48,9 @@ pub struct Bridges {
     pub joined: Vec<(usize, usize)>,
 }
 
+/// Cheapest meeting of two components: (path cost, cell on one side, cell on the other).
+type Candidate = (u64, usize, usize);
+
 const DIRS: [(i64, i64, u32); 8] = [
     (1, 0, 10),
     (-1, 0, 10),
@@ -118,7 +121,7 @@ pub fn bridge_components(inp: &BridgeInput) -> Bridges {
         d += 1;
     }
     // Candidate bridges: touching cells whose nearest waypoints lie in different components.
-    let mut best: HashMap<(usize, usize), (u64, usize, usize)> = HashMap::new();
+    let mut best: HashMap<(usize, usize), Candidate> = HashMap::new();
     for c in 0..n {
         if src[c] == u32::MAX {
             continue;
@@ -151,7 +154,7 @@ pub fn bridge_components(inp: &BridgeInput) -> Bridges {
             }
         }
     }
-    let mut candidates: Vec<((usize, usize), (u64, usize, usize))> = best.into_iter().collect();
+    let mut candidates: Vec<((usize, usize), Candidate)> = best.into_iter().collect();
     candidates.sort_by_key(|&(key, (cost, a, b))| (cost, key, a, b));
     let ncomp = inp.component.iter().copied().max().map_or(0, |m| m + 1);
     let mut uf: Vec<usize> = (0..ncomp).collect();

@@ -230,13 +230,13 @@ pub fn graph_components(
     let mut label = vec![usize::MAX; n];
     let mut comp = vec![0; n];
     let mut count = 0;
-    for i in 0..n {
+    for (i, c) in comp.iter_mut().enumerate() {
         let r = find(&mut uf, i);
         if label[r] == usize::MAX {
             label[r] = count;
             count += 1;
         }
-        comp[i] = label[r];
+        *c = label[r];
     }
     (comp, count)
 }
