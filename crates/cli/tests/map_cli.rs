@@ -97,6 +97,7 @@ fn same_seed_same_graph_file() {
         let mut v: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(p.join("graph.json")).unwrap()).unwrap();
         v["summary"]["build_ms"] = serde_json::Value::Null;
+        v["summary"]["stage_ms"] = serde_json::Value::Null;
         v
     };
     assert_eq!(strip(&a), strip(&b));

@@ -11,7 +11,7 @@
 #
 # Simplifications:
 # - wall centre lines are snapped to the room grid of the world (e.g. 4.5, 10.55, 19.45) and are
-#   0.15 m thick (the map draws them 0.05-0.15 m); doors are the ~1.05 m openings of the map;
+#   0.18 m thick (the map draws them 0.05-0.15 m); doors are the ~1.05 m openings of the map;
 # - the cubicle partitions are thin 0.06 m walls; as in the world, each cubicle cell is entered
 #   through a 0.5 m gap, too narrow for the robot, which sees into the cells from the aisles;
 # - L-shaped corner desks are two rectangles (`..._desk` and `..._desk_return`); the four cafe
@@ -22,7 +22,7 @@ schema_version: 1
 name: office
 title: "Office floor with cubicles, meeting rooms and two cafes (after the OSRF ServiceSim office)"
 resolution: 0.05
-wall_thickness: 0.15
+wall_thickness: 0.18   # 0.18 m, not 0.15: band edges then never fall on cell centres at 0.05/0.1 m
 
 # building footprint (the outer wall's centre line)
 outline:

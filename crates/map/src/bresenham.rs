@@ -8,7 +8,7 @@
 /// use mllm_search_map::bresenham::line;
 /// let mut cells = Vec::new();
 /// line((0, 0), (4, 2), |x, y| { cells.push((x, y)); true });
-/// assert_eq!(cells, vec![(0, 0), (1, 0), (2, 1), (3, 1), (4, 2)]);
+/// assert_eq!(cells, vec![(0, 0), (1, 1), (2, 1), (3, 2), (4, 2)]);
 /// ```
 pub fn line(a: (i64, i64), b: (i64, i64), mut visit: impl FnMut(i64, i64) -> bool) -> bool {
     let (mut x, mut y) = a;

@@ -99,30 +99,176 @@ fn plus_plus_init(points: &[[f64; 2]], k: usize, rng: &mut ChaCha8Rng) -> Vec<[f
     let n = points.len();
     let mut centroids = Vec::with_capacity(k);
     centroids.push(points[rng.random_range(0..n)]);
-    let mut d2: Vec<f64> = points.iter().map(|p| sq(p, &centroids[0])).collect();
+    let d2: Vec<f64> = points.iter().map(|p| sq(p, &centroids[0])).collect();
+    // D^2 weights in a sum/max tree: sampling and updates cost O(log n), and a bucket grid
+    // limits each update to the points the new centre can be nearest to, so k-means++ stays fast
+    // for thousands of centres.
+    let mut tree = WeightTree::new(&d2);
+    let grid = PointGrid::new(points, k);
     while centroids.len() < k {
-        let total: f64 = d2.iter().sum();
+        let total = tree.sum();
         let pick = if total > 0.0 {
-            let mut target = rng.random::<f64>() * total;
-            let mut idx = n - 1;
-            for (i, &d) in d2.iter().enumerate() {
-                if target < d {
-                    idx = i;
-                    break;
-                }
-                target -= d;
-            }
-            idx
+            tree.find(rng.random::<f64>() * total)
         } else {
             rng.random_range(0..n)
         };
         let c = points[pick];
         centroids.push(c);
-        for (d, p) in d2.iter_mut().zip(points) {
-            *d = d.min(sq(p, &c));
-        }
+        let reach = tree.max().sqrt();
+        grid.for_each_near(c, reach, |i| {
+            let d = sq(&points[i], &c);
+            if d < tree.get(i) {
+                tree.set(i, d);
+            }
+        });
     }
     centroids
+}
+
+/// Binary tree over non-negative weights keeping sums and maxima of every subtree.
+struct WeightTree {
+    size: usize,
+    sum: Vec<f64>,
+    max: Vec<f64>,
+}
+
+impl WeightTree {
+    fn new(w: &[f64]) -> WeightTree {
+        let size = w.len().next_power_of_two();
+        let mut sum = vec![0.0; 2 * size];
+        let mut max = vec![0.0; 2 * size];
+        sum[size..size + w.len()].copy_from_slice(w);
+        max[size..size + w.len()].copy_from_slice(w);
+        for i in (1..size).rev() {
+            sum[i] = sum[2 * i] + sum[2 * i + 1];
+            max[i] = max[2 * i].max(max[2 * i + 1]);
+        }
+        WeightTree { size, sum, max }
+    }
+
+    fn sum(&self) -> f64 {
+        self.sum[1]
+    }
+
+    fn max(&self) -> f64 {
+        self.max[1]
+    }
+
+    fn get(&self, i: usize) -> f64 {
+        self.sum[self.size + i]
+    }
+
+    fn set(&mut self, i: usize, v: f64) {
+        let mut j = self.size + i;
+        self.sum[j] = v;
+        self.max[j] = v;
+        while j > 1 {
+            j /= 2;
+            self.sum[j] = self.sum[2 * j] + self.sum[2 * j + 1];
+            self.max[j] = self.max[2 * j].max(self.max[2 * j + 1]);
+        }
+    }
+
+    /// Leaf where the running sum passes `u` (skips zero-weight leaves).
+    fn find(&self, mut u: f64) -> usize {
+        let mut j = 1;
+        while j < self.size {
+            let left = self.sum[2 * j];
+            if u < left || self.sum[2 * j + 1] <= 0.0 {
+                j *= 2;
+            } else {
+                u -= left;
+                j = 2 * j + 1;
+            }
+        }
+        j - self.size
+    }
+}
+
+/// Points bucketed on a square grid about one expected cluster wide.
+struct PointGrid {
+    x0: f64,
+    y0: f64,
+    cell: f64,
+    cols: usize,
+    rows: usize,
+    start: Vec<usize>,
+    items: Vec<usize>,
+}
+
+impl PointGrid {
+    fn new(points: &[[f64; 2]], k: usize) -> PointGrid {
+        let (mut x0, mut y0, mut x1, mut y1) = (
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        );
+        for p in points {
+            x0 = x0.min(p[0]);
+            y0 = y0.min(p[1]);
+            x1 = x1.max(p[0]);
+            y1 = y1.max(p[1]);
+        }
+        let area = ((x1 - x0) * (y1 - y0)).max(1e-12);
+        let cell = (area / k.max(1) as f64).sqrt().max(1e-9);
+        let cols = (((x1 - x0) / cell) as usize + 1).min(4096);
+        let rows = (((y1 - y0) / cell) as usize + 1).min(4096);
+        let cell = cell
+            .max((x1 - x0) / cols as f64)
+            .max((y1 - y0) / rows as f64)
+            * (1.0 + 1e-9);
+        let key = |p: &[f64; 2]| {
+            let cx = (((p[0] - x0) / cell) as usize).min(cols - 1);
+            let cy = (((p[1] - y0) / cell) as usize).min(rows - 1);
+            cy * cols + cx
+        };
+        let mut start = vec![0usize; cols * rows + 1];
+        for p in points {
+            start[key(p) + 1] += 1;
+        }
+        for i in 0..cols * rows {
+            start[i + 1] += start[i];
+        }
+        let mut fill = start.clone();
+        let mut items = vec![0usize; points.len()];
+        for (i, p) in points.iter().enumerate() {
+            let b = key(p);
+            items[fill[b]] = i;
+            fill[b] += 1;
+        }
+        PointGrid {
+            x0,
+            y0,
+            cell,
+            cols,
+            rows,
+            start,
+            items,
+        }
+    }
+
+    /// Calls `f(i)` for every point in the buckets overlapping the disc of radius `r` at `c`.
+    fn for_each_near(&self, c: [f64; 2], r: f64, mut f: impl FnMut(usize)) {
+        let span =
+            |v: f64, o: f64, n: usize| (((v - o) / self.cell).floor().max(0.0) as usize).min(n - 1);
+        let (cx0, cx1) = (
+            span(c[0] - r, self.x0, self.cols),
+            span(c[0] + r, self.x0, self.cols),
+        );
+        let (cy0, cy1) = (
+            span(c[1] - r, self.y0, self.rows),
+            span(c[1] + r, self.y0, self.rows),
+        );
+        for cy in cy0..=cy1 {
+            for cx in cx0..=cx1 {
+                let b = cy * self.cols + cx;
+                for &i in &self.items[self.start[b]..self.start[b + 1]] {
+                    f(i);
+                }
+            }
+        }
+    }
 }
 
 /// Nearest-centre assignment; returns how many points changed cluster.

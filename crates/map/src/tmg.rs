@@ -66,8 +66,8 @@ impl Default for TmgParams {
             k: None,
             area_per_waypoint: 5.0,
             seed: 0,
-            max_iterations: 100,
-            max_samples: 20_000,
+            max_iterations: 30,
+            max_samples: 100_000,
             start: None,
         }
     }
@@ -156,6 +156,8 @@ pub struct BuildSummary {
     pub unreachable_regions: Vec<String>,
     /// Wall-clock milliseconds of the build (informational).
     pub build_ms: f64,
+    /// Milliseconds since the start at the end of each stage (informational).
+    pub stage_ms: Vec<(String, f64)>,
 }
 
 /// The topological waypoint map M_top with its regions: what planners and the renderer use.
@@ -248,6 +250,7 @@ pub fn build_waypoint_graph(
     params: &TmgParams,
 ) -> Result<WaypointGraph, MapError> {
     let t0 = Instant::now();
+    let mut stages: Vec<(String, f64)> = Vec::new();
     check_params(params)?;
     let g = grid.geometry;
     let (w, h) = (g.width, g.height);
@@ -259,7 +262,7 @@ pub fn build_waypoint_graph(
         return Err(MapError::Build("the map has no free cell: nothing to build a waypoint graph on (is the image inverted? try `negate: 1`)".into()));
     }
     let clearance = distance_transform(&blocked, w, h);
-    tracing::debug!(stage = "edt", ms = t0.elapsed().as_secs_f64() * 1e3);
+    summary_stage(&mut stages, "edt", t0);
     let smin_cells = (params.sigma_min / res) as f32;
     let safe: Vec<bool> = blocked
         .iter()
@@ -288,7 +291,7 @@ pub fn build_waypoint_graph(
             .expect("one component") as u32,
     };
     let reachable: Vec<bool> = labels.iter().map(|&l| l == chosen).collect();
-    tracing::debug!(stage = "components", ms = t0.elapsed().as_secs_f64() * 1e3);
+    summary_stage(&mut stages, "components", t0);
     let reach_cells = sizes[chosen as usize];
     let mut summary = BuildSummary {
         free_area_m2: free_cells as f64 * cell_area,
@@ -308,8 +311,9 @@ pub fn build_waypoint_graph(
             "k = {k} is larger than the number of reachable safe points ({reach_cells}); lower k or sigma_min"
         )));
     }
-    // About 30 samples per cluster place a centre well within a cell of where all points would.
-    let target = (30 * k).clamp(2_000, params.max_samples.max(2_000));
+    // About a dozen lattice samples per cluster place a centre within a fraction of a waypoint
+    // spacing of where all safe cells would.
+    let target = (10 * k).clamp(2_000, params.max_samples.max(2_000));
     let mut stride = ((reach_cells as f64 / target as f64).sqrt().floor() as usize).max(1);
     let samples = loop {
         let mut pts = Vec::new();
@@ -329,7 +333,7 @@ pub fn build_waypoint_graph(
     summary.k = k;
     summary.kmeans_samples = samples.len();
     let km = kmeans(&samples, k, params.seed, params.max_iterations);
-    tracing::debug!(stage = "kmeans", ms = t0.elapsed().as_secs_f64() * 1e3);
+    summary_stage(&mut stages, "kmeans", t0);
     summary.kmeans_iterations = km.iterations;
     // Eq. 4: snap unsafe centres to the nearest reachable safe point.
     let mut cells: Vec<((usize, usize), WaypointSource)> = Vec::with_capacity(k);
@@ -380,7 +384,7 @@ pub fn build_waypoint_graph(
         }
     }
     summary.unreachable_regions = unreachable;
-    tracing::debug!(stage = "regions", ms = t0.elapsed().as_secs_f64() * 1e3);
+    summary_stage(&mut stages, "regions", t0);
     // Edges, then bridges until connected.
     let smax_cells = params.sigma_max / res;
     let mut edges = line_of_sight_edges(
@@ -392,7 +396,7 @@ pub fn build_waypoint_graph(
     let (mut comp, mut ncomp) =
         graph_components(cells.len(), edges.iter().map(|&(a, b, _)| (a, b)));
     summary.components_before_bridging = ncomp;
-    tracing::debug!(stage = "edges", ms = t0.elapsed().as_secs_f64() * 1e3);
+    summary_stage(&mut stages, "edges", t0);
     for _round in 0..4 {
         if ncomp <= 1 {
             break;
@@ -409,6 +413,13 @@ pub fn build_waypoint_graph(
             waypoints: &wp_cells,
             component: &comp,
         });
+        tracing::debug!(
+            round = _round,
+            ms = t0.elapsed().as_secs_f64() * 1e3,
+            joined = bridges.joined.len(),
+            new = bridges.new_waypoints.len(),
+            "bridged"
+        );
         summary.bridges += bridges.joined.len();
         summary.bridge_waypoints += bridges.new_waypoints.len();
         for c in bridges.new_waypoints {
@@ -423,9 +434,15 @@ pub fn build_waypoint_graph(
             smax_cells,
         );
         (comp, ncomp) = graph_components(cells.len(), edges.iter().map(|&(a, b, _)| (a, b)));
+        tracing::debug!(
+            round = _round,
+            ms = t0.elapsed().as_secs_f64() * 1e3,
+            ncomp,
+            "edges after bridging"
+        );
     }
     summary.components = ncomp;
-    tracing::debug!(stage = "bridging", ms = t0.elapsed().as_secs_f64() * 1e3);
+    summary_stage(&mut stages, "bridging", t0);
     // Number in reading order.
     let ymax = g.cell_to_world(0, h - 1).1;
     let band = 3.0;
@@ -475,6 +492,7 @@ pub fn build_waypoint_graph(
     summary.waypoints = waypoints.len();
     summary.edges = edges.len();
     summary.build_ms = t0.elapsed().as_secs_f64() * 1e3;
+    summary.stage_ms = stages;
     Ok(WaypointGraph {
         geometry: g,
         params: params.clone(),
@@ -483,6 +501,12 @@ pub fn build_waypoint_graph(
         edges,
         summary,
     })
+}
+
+fn summary_stage(stages: &mut Vec<(String, f64)>, name: &str, t0: Instant) {
+    let ms = t0.elapsed().as_secs_f64() * 1e3;
+    tracing::debug!(stage = name, ms);
+    stages.push((name.to_string(), ms));
 }
 
 fn check_params(p: &TmgParams) -> Result<(), MapError> {
