@@ -270,6 +270,12 @@ fn print_summary(dir: &Path, doc: &mllm_search_map::bundle::GraphDocument) {
         count(WaypointSource::Region),
         count(WaypointSource::Bridge)
     );
+    if s.thinned > 0 {
+        println!(
+            "  thinned     {} waypoints closer than {} m to another",
+            s.thinned, doc.params.min_spacing
+        );
+    }
     println!(
         "  edges       {} (<= {} m, line of sight); components {} before bridging, {} after ({} bridges)",
         doc.edges.len(),

@@ -56,6 +56,9 @@ pub struct TmgParams {
     /// A world point in the space the robot must reach (its start); `None` takes the largest
     /// connected part of the safe set.
     pub start: Option<[f64; 2]>,
+    /// Waypoints closer than this (metres) are thinned where the graph stays connected and every
+    /// region keeps a waypoint, so that numbered markers do not sit on top of each other.
+    pub min_spacing: f64,
 }
 
 impl Default for TmgParams {
@@ -69,6 +72,7 @@ impl Default for TmgParams {
             max_iterations: 30,
             max_samples: 100_000,
             start: None,
+            min_spacing: 1.0,
         }
     }
 }
@@ -146,6 +150,8 @@ pub struct BuildSummary {
     pub bridges: usize,
     /// Connected components of the plain line-of-sight graph, before bridging.
     pub components_before_bridging: usize,
+    /// Waypoints removed for standing closer than `min_spacing` to another.
+    pub thinned: usize,
     /// Connected components of the final graph (1 unless something is badly wrong).
     pub components: usize,
     /// Total waypoints.
@@ -441,8 +447,30 @@ pub fn build_waypoint_graph(
             "edges after bridging"
         );
     }
-    summary.components = ncomp;
     summary_stage(&mut stages, "bridging", t0);
+    if ncomp == 1 && params.min_spacing > 0.0 {
+        let keep = thin(&cells, &edges, regions, &g, params.min_spacing / res);
+        summary.thinned = cells.len() - keep.iter().filter(|k| **k).count();
+        if summary.thinned > 0 {
+            let mut remap = vec![usize::MAX; cells.len()];
+            let mut kept = Vec::with_capacity(cells.len());
+            for (i, c) in cells.iter().enumerate() {
+                if keep[i] {
+                    remap[i] = kept.len();
+                    kept.push(*c);
+                }
+            }
+            cells = kept;
+            edges = edges
+                .into_iter()
+                .filter(|&(a, b, _)| keep[a] && keep[b])
+                .map(|(a, b, l)| (remap[a], remap[b], l))
+                .collect();
+            (_, ncomp) = graph_components(cells.len(), edges.iter().map(|&(a, b, _)| (a, b)));
+        }
+        summary_stage(&mut stages, "thinning", t0);
+    }
+    summary.components = ncomp;
     // Number in reading order.
     let ymax = g.cell_to_world(0, h - 1).1;
     let band = 3.0;
@@ -501,6 +529,100 @@ pub fn build_waypoint_graph(
         edges,
         summary,
     })
+}
+
+/// Which waypoints to keep when thinning pairs closer than `min_cells`: the closest pairs first,
+/// dropping the less fundamental one (bridge, then snapped, then k-means, then region waypoints)
+/// when the rest stays connected and every region polygon that had a waypoint still has one.
+fn thin(
+    cells: &[((usize, usize), WaypointSource)],
+    edges: &[(usize, usize, f64)],
+    regions: &[Region],
+    g: &GridGeometry,
+    min_cells: f64,
+) -> Vec<bool> {
+    let n = cells.len();
+    let mut keep = vec![true; n];
+    let pts: Vec<(usize, usize)> = cells.iter().map(|c| c.0).collect();
+    let mut close: Vec<(f64, usize, usize)> = Vec::new();
+    if n >= 2 {
+        let fp: Vec<[f64; 2]> = pts.iter().map(|&(x, y)| [x as f64, y as f64]).collect();
+        let tree: ImmutableKdTree<f64, 2> =
+            ImmutableKdTree::new_from_slice(&fp).expect("finite points");
+        for (i, p) in fp.iter().enumerate() {
+            for nn in tree
+                .query(p)
+                .within::<SquaredEuclidean<f64>>(min_cells * min_cells)
+                .execute()
+            {
+                let j = nn.item as usize;
+                if j > i && nn.distance < min_cells * min_cells {
+                    close.push((nn.distance.sqrt(), i, j));
+                }
+            }
+        }
+    }
+    if close.is_empty() {
+        return keep;
+    }
+    close.sort_by(|a, b| a.0.total_cmp(&b.0).then((a.1, a.2).cmp(&(b.1, b.2))));
+    // Polygons each waypoint is inside, to keep region coverage.
+    let polys: Vec<&crate::polygon::Polygon> =
+        regions.iter().flat_map(|r| r.polygons.iter()).collect();
+    let inside: Vec<Vec<usize>> = pts
+        .iter()
+        .map(|&(x, y)| {
+            let (wx, wy) = g.cell_to_world(x, y);
+            polys
+                .iter()
+                .enumerate()
+                .filter(|(_, p)| p.contains(wx, wy))
+                .map(|(k, _)| k)
+                .collect()
+        })
+        .collect();
+    let mut per_poly = vec![0usize; polys.len()];
+    for v in &inside {
+        for &k in v {
+            per_poly[k] += 1;
+        }
+    }
+    let rank = |s: WaypointSource| match s {
+        WaypointSource::Bridge => 0,
+        WaypointSource::Snapped => 1,
+        WaypointSource::Kmeans => 2,
+        WaypointSource::Region => 3,
+    };
+    for (_, i, j) in close {
+        if !keep[i] || !keep[j] {
+            continue;
+        }
+        let (first, second) = if rank(cells[j].1) < rank(cells[i].1) {
+            (j, i)
+        } else {
+            (i, j)
+        };
+        for victim in [first, second] {
+            if inside[victim].iter().any(|&k| per_poly[k] <= 1) {
+                continue;
+            }
+            keep[victim] = false;
+            let alive = edges
+                .iter()
+                .filter(|&&(a, b, _)| keep[a] && keep[b])
+                .map(|&(a, b, _)| (a, b));
+            let (comp, _) = graph_components(n, alive);
+            let root = (0..n).find(|&v| keep[v]).map(|v| comp[v]);
+            if (0..n).all(|v| !keep[v] || Some(comp[v]) == root) {
+                for &k in &inside[victim] {
+                    per_poly[k] -= 1;
+                }
+                break;
+            }
+            keep[victim] = true;
+        }
+    }
+    keep
 }
 
 fn summary_stage(stages: &mut Vec<(String, f64)>, name: &str, t0: Instant) {

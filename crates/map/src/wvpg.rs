@@ -251,11 +251,12 @@ pub fn render_waypoint_map(
     let num_scale = (lay.scale as f32 * 0.62).clamp(10.0, 15.0);
     let (dw, _) = text_size(num_scale, &bold, "00");
     let radius = (dw as i32 / 2 + 3).max(7);
-    let markers: Vec<(f32, f32)> = graph
+    let anchors: Vec<(f32, f32)> = graph
         .waypoints
         .iter()
         .map(|w| lay.to_px(w.x, w.y))
         .collect();
+    let markers = spread_markers(&anchors, radius as f32, &lay);
     // Region labels: the largest polygon of every region is labelled, the others only where the
     // label fits inside; each label goes to the candidate spot that covers the fewest markers and
     // no other label.
@@ -334,7 +335,14 @@ pub fn render_waypoint_map(
             }
         }
     }
-    // Waypoint markers with their numbers.
+    // Waypoint markers with their numbers; a marker pushed off its spot keeps a leader line
+    // to where the waypoint really is.
+    for (&(ax, ay), &(px, py)) in anchors.iter().zip(&markers) {
+        if (ax - px).hypot(ay - py) > 2.0 {
+            draw_line_segment_mut(&mut img, (ax, ay), (px, py), MARKER);
+            draw_filled_circle_mut(&mut img, (ax.round() as i32, ay.round() as i32), 2, MARKER);
+        }
+    }
     for (w, &(px, py)) in graph.waypoints.iter().zip(&markers) {
         let c = (px.round() as i32, py.round() as i32);
         draw_filled_circle_mut(&mut img, c, radius, MARKER);
@@ -368,6 +376,56 @@ pub fn render_waypoint_map(
     draw_text_mut(&mut img, TEXT, PAD, 4, 18.0, &bold, &title);
     draw_legend(&mut img, &lay, graph, &regular, &bold, radius);
     img
+}
+
+/// Pushes overlapping markers apart (a few rounds of pairwise repulsion), keeping them on the
+/// map, so that every number stays readable.
+fn spread_markers(anchors: &[(f32, f32)], radius: f32, lay: &Layout) -> Vec<(f32, f32)> {
+    let mut pos = anchors.to_vec();
+    if pos.len() > 3000 {
+        return pos;
+    }
+    let min_d = 2.0 * radius + 1.0;
+    let (x0, y0) = (
+        lay.map_origin.0 as f32 + radius,
+        lay.map_origin.1 as f32 + radius,
+    );
+    let (x1, y1) = (
+        x0 + lay.map_size.0 as f32 - 2.0 * radius,
+        y0 + lay.map_size.1 as f32 - 2.0 * radius,
+    );
+    for _ in 0..30 {
+        let mut moved = false;
+        for i in 0..pos.len() {
+            for j in i + 1..pos.len() {
+                let (dx, dy) = (pos[j].0 - pos[i].0, pos[j].1 - pos[i].1);
+                let d = dx.hypot(dy);
+                if d >= min_d {
+                    continue;
+                }
+                moved = true;
+                // Coincident markers split along a fixed direction so the result is repeatable.
+                let (ux, uy) = if d < 1e-3 {
+                    (1.0, 0.0)
+                } else {
+                    (dx / d, dy / d)
+                };
+                let push = (min_d - d) / 2.0 + 0.1;
+                pos[i] = (
+                    (pos[i].0 - ux * push).clamp(x0, x1),
+                    (pos[i].1 - uy * push).clamp(y0, y1),
+                );
+                pos[j] = (
+                    (pos[j].0 + ux * push).clamp(x0, x1),
+                    (pos[j].1 + uy * push).clamp(y0, y1),
+                );
+            }
+        }
+        if !moved {
+            break;
+        }
+    }
+    pos
 }
 
 fn draw_legend(
