@@ -4,6 +4,8 @@
 //! waypoint graph M_top (TMG, eq. 3-4) and renders the waypoint map M_wp that is the MLLM's
 //! visual prompt (WVPG). One algorithm per module.
 
+#![warn(missing_docs)]
+
 pub mod bresenham;
 pub mod bridge;
 pub mod bundle;
