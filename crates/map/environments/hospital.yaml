@@ -2,7 +2,7 @@
 # docs/environments.md.
 #
 # It follows the layout of the AWS RoboMaker Hospital World
-# (https://github.com/aws-robotics/aws-robomaker-hospital-world, branch ros1, worlds/hospital.world,
+# (repository aws-robotics/aws-robomaker-hospital-world, branch ros1, worlds/hospital.world,
 # MIT No Attribution licence, Copyright 2019 Amazon.com, Inc. or its affiliates): one floor of
 # 25.1 m x 56.1 m (the paper says 25 m x 55 m). The walls, door openings, regions and objects below
 # were traced by us for mllm-search: walls and doors from a 0.05 m slice of the world's wall mesh

@@ -1,7 +1,7 @@
 # Built-in OFFICE environment of mllm-search, in the vector floor-plan format of
 # docs/environments.md.
 #
-# It follows the layout of the OSRF ServiceSim office world (https://github.com/osrf/servicesim,
+# It follows the layout of the OSRF ServiceSim office world (repository osrf/servicesim,
 # servicesim_competition/worlds/service.world, Apache License 2.0): a one-floor office of about
 # 48.9 m x 22.6 m. The walls, door openings, regions and objects below were traced by us for
 # mllm-search: walls and doors from the world's 2-D map (servicesim_competition/map/map.png,
