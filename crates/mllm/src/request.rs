@@ -101,9 +101,10 @@ pub struct Usage {
     pub completion_tokens: u64,
 }
 
-impl Usage {
-    /// Sum of two usages.
-    pub fn add(self, o: Usage) -> Usage {
+impl std::ops::Add for Usage {
+    type Output = Usage;
+
+    fn add(self, o: Usage) -> Usage {
         Usage {
             prompt_tokens: self.prompt_tokens + o.prompt_tokens,
             completion_tokens: self.completion_tokens + o.completion_tokens,
