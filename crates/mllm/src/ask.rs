@@ -65,7 +65,7 @@ pub fn ask(
                 });
                 let usage = attempts
                     .iter()
-                    .fold(Usage::default(), |u, a| u.add(a.response.usage));
+                    .fold(Usage::default(), |u, a| u + a.response.usage);
                 let latency_ms = attempts.iter().map(|a| a.response.latency_ms).sum();
                 let reasks = attempts.len() as u32 - 1;
                 return Ok(Answer {
