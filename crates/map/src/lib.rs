@@ -21,6 +21,7 @@ pub mod regions;
 pub mod ros;
 pub mod tmg;
 pub mod wvpg;
+pub mod wvpg_text;
 
 pub use error::MapError;
 pub use grid::{Cell, GridGeometry, OccupancyGrid, Origin};

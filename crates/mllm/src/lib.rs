@@ -14,11 +14,13 @@ pub mod backend;
 pub mod error;
 pub mod extract;
 pub mod meter;
+pub mod offline;
 pub mod openai;
 pub mod rag;
 pub mod record;
 pub mod request;
 pub mod schema;
+pub mod task;
 
 pub use backend::Mllm;
 pub use error::MllmError;

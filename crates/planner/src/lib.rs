@@ -1,0 +1,7 @@
+//! Person Search Subsystem of MLLM-Search (section IV-B). So far: the MLLM region planner
+//! (Fig. 3, eq. 6-7) and geodesic distances on the waypoint graph.
+
+#![warn(missing_docs)]
+
+pub mod distance;
+pub mod region;

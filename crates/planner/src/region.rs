@@ -1,0 +1,288 @@
+//! The MLLM region planner (Fig. 3, eq. 6-7): one request scoring every region for likelihood,
+//! proximity and recency with step-by-step reasons, checked so that every region appears exactly
+//! once with scores in range, and the argmax of the score sum.
+
+use std::collections::HashSet;
+
+use mllm_search_map::bundle::GraphDocument;
+use mllm_search_map::wvpg_text::render_text;
+use mllm_search_mllm::task::{REGION_SCORES, RegionFacts, RegionScoringTask, Visit};
+use mllm_search_mllm::{MllmRequest, PngImage};
+use serde::{Deserialize, Serialize};
+use serde_json::{Value, json};
+
+use crate::distance::distances_from;
+
+/// The Fig. 3 text prompt, with `{placeholders}`.
+pub const REGION_PROMPT: &str = include_str!("../../../prompts/region_planner.txt");
+
+/// System prompt of the region planner.
+pub const REGION_SYSTEM: &str = "You are the planning module of a mobile robot that searches a building for a person. Answer with JSON only.";
+
+/// How the map reaches the model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MapView {
+    /// The waypoint-map picture (the paper's visual prompt).
+    Image,
+    /// The text rendering, for text-only models.
+    Text,
+    /// Both.
+    Both,
+}
+
+/// Everything eq. 6 takes.
+pub struct RegionInputs<'a> {
+    /// The waypoint map M_wp (graph, regions, objects).
+    pub doc: &'a GraphDocument,
+    /// Current time, "HH:MM".
+    pub time: &'a str,
+    /// Search query q_s.
+    pub query: &'a str,
+    /// Retrieved context Q'_db.
+    pub context: &'a [String],
+    /// Robot's waypoint w_t (id).
+    pub current_waypoint: usize,
+    /// Search history H.
+    pub history: &'a [Visit],
+}
+
+/// The structured task (also what the offline reasoner reads): regions with their objects and
+/// graph distances from the robot.
+pub fn region_task(inp: &RegionInputs) -> RegionScoringTask {
+    let graph = inp.doc.graph();
+    let dist = distances_from(&graph, inp.current_waypoint);
+    let regions = inp
+        .doc
+        .regions
+        .iter()
+        .map(|r| {
+            let d = r
+                .waypoints
+                .iter()
+                .map(|&w| dist[w - 1])
+                .fold(f64::INFINITY, f64::min);
+            let mut objects: Vec<String> = inp
+                .doc
+                .objects
+                .iter()
+                .filter(|o| o.region.as_deref() == Some(&r.id))
+                .map(|o| o.object.label.clone())
+                .collect();
+            objects.sort();
+            objects.dedup();
+            RegionFacts {
+                name: r.name.clone(),
+                description: r.description.clone(),
+                objects,
+                distance_m: if d.is_finite() {
+                    (d * 10.0).round() / 10.0
+                } else {
+                    1e6
+                },
+            }
+        })
+        .collect();
+    RegionScoringTask {
+        time: inp.time.into(),
+        query: inp.query.into(),
+        context: inp.context.to_vec(),
+        current_waypoint: inp.current_waypoint,
+        regions,
+        history: inp.history.to_vec(),
+    }
+}
+
+/// JSON Schema of the answer: a list of regions whose names are the map's.
+pub fn region_schema(names: &[String]) -> Value {
+    let score = json!({"type": "number", "minimum": 0, "maximum": 10});
+    json!({
+        "type": "object",
+        "required": ["regions"],
+        "properties": {"regions": {"type": "array", "minItems": names.len(), "maxItems": names.len(), "items": {
+            "type": "object",
+            "required": ["region", "likelihood", "proximity", "recency", "reason"],
+            "properties": {
+                "region": {"type": "string", "enum": names},
+                "likelihood": score, "proximity": score, "recency": score,
+                "reason": {"type": "string"}
+            }
+        }}}
+    })
+}
+
+/// Builds the region-planner request; `image` is the waypoint-map PNG (needed for image views).
+pub fn region_request(inp: &RegionInputs, view: MapView, image: Option<&[u8]>) -> MllmRequest {
+    let task = region_task(inp);
+    let names: Vec<String> = task.regions.iter().map(|r| r.name.clone()).collect();
+    let context = if inp.context.is_empty() {
+        "Relevant database entries: none.".to_string()
+    } else {
+        format!("Relevant database entries:\n- {}", inp.context.join("\n- "))
+    };
+    let history = if inp.history.is_empty() {
+        "none yet".to_string()
+    } else {
+        inp.history
+            .iter()
+            .map(|v| format!("{} at {}", v.region, v.time))
+            .collect::<Vec<_>>()
+            .join("; ")
+    };
+    let objects = task
+        .regions
+        .iter()
+        .map(|r| {
+            format!(
+                "{}: {}",
+                r.name,
+                if r.objects.is_empty() {
+                    "nothing listed".into()
+                } else {
+                    r.objects.join(", ")
+                }
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("; ");
+    let map = match view {
+        MapView::Image => {
+            "The attached image is the waypoint map with numbered waypoints and region labels.\n"
+                .to_string()
+        }
+        MapView::Text => format!("The waypoint map:\n{}", render_text(inp.doc)),
+        MapView::Both => format!(
+            "The attached image is the waypoint map; the same map as text:\n{}",
+            render_text(inp.doc)
+        ),
+    };
+    let user = REGION_PROMPT
+        .replace("{time}", inp.time)
+        .replace("{waypoint}", &inp.current_waypoint.to_string())
+        .replace("{query}", inp.query)
+        .replace("{context}", &context)
+        .replace("{history}", &history)
+        .replace("{objects}", &objects)
+        .replace("{map}", &map)
+        .replace(
+            "{region_names}",
+            &names
+                .iter()
+                .map(|n| format!("\"{n}\""))
+                .collect::<Vec<_>>()
+                .join(", "),
+        );
+    let mut req = MllmRequest::new(REGION_SCORES, REGION_SYSTEM, &user);
+    if view != MapView::Text
+        && let Some(png) = image
+    {
+        req.images.push(PngImage {
+            label: "waypoint map".into(),
+            bytes: png.to_vec(),
+        });
+    }
+    req.schema = Some(region_schema(&names));
+    req.task = Some(serde_json::to_value(&task).expect("task serialises"));
+    req.max_tokens = 2048;
+    req
+}
+
+/// Domain check of an answer: every region exactly once, no unknown names, finite scores.
+pub fn check_region_answer(names: &[String]) -> impl Fn(&Value) -> Result<(), String> + '_ {
+    move |v: &Value| {
+        let items = v["regions"]
+            .as_array()
+            .ok_or("the answer has no \"regions\" list")?;
+        let mut seen = HashSet::new();
+        for (i, it) in items.iter().enumerate() {
+            let n = it["region"]
+                .as_str()
+                .ok_or(format!("regions[{i}] has no region name"))?;
+            if !names.iter().any(|x| x == n) {
+                return Err(format!(
+                    "regions[{i}] names {n:?}, which is not a region of this map; the regions are {}",
+                    names.join(", ")
+                ));
+            }
+            if !seen.insert(n.to_string()) {
+                return Err(format!(
+                    "region {n:?} appears more than once; give each region exactly once"
+                ));
+            }
+            for k in ["likelihood", "proximity", "recency"] {
+                if !it[k].as_f64().is_some_and(f64::is_finite) {
+                    return Err(format!("regions[{i}].{k} is not a number"));
+                }
+            }
+        }
+        let missing: Vec<&String> = names
+            .iter()
+            .filter(|n| !seen.contains(n.as_str()))
+            .collect();
+        if !missing.is_empty() {
+            return Err(format!(
+                "the answer leaves out {}; score every region",
+                missing
+                    .iter()
+                    .map(|s| format!("{s:?}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// One region's scores from an answer.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RegionScore {
+    /// Region name.
+    pub region: String,
+    /// s_l.
+    pub likelihood: f64,
+    /// s_p.
+    pub proximity: f64,
+    /// s_r.
+    pub recency: f64,
+    /// The model's step-by-step reason.
+    pub reason: String,
+}
+
+impl RegionScore {
+    /// s_l + s_p + s_r.
+    pub fn sum(&self) -> f64 {
+        self.likelihood + self.proximity + self.recency
+    }
+}
+
+/// The scores of a checked answer, in answer order.
+pub fn region_scores(v: &Value) -> Vec<RegionScore> {
+    v["regions"]
+        .as_array()
+        .into_iter()
+        .flatten()
+        .map(|it| RegionScore {
+            region: it["region"].as_str().unwrap_or("").into(),
+            likelihood: it["likelihood"].as_f64().unwrap_or(0.0),
+            proximity: it["proximity"].as_f64().unwrap_or(0.0),
+            recency: it["recency"].as_f64().unwrap_or(0.0),
+            reason: it["reason"].as_str().unwrap_or("").into(),
+        })
+        .collect()
+}
+
+/// Eq. 7: the region with the highest score sum (ties: the first in the map's region order).
+pub fn pick_region<'a>(
+    scores: &'a [RegionScore],
+    region_order: &[String],
+) -> Option<&'a RegionScore> {
+    let rank = |s: &RegionScore| {
+        region_order
+            .iter()
+            .position(|n| *n == s.region)
+            .unwrap_or(usize::MAX)
+    };
+    scores
+        .iter()
+        .max_by(|a, b| a.sum().total_cmp(&b.sum()).then(rank(b).cmp(&rank(a))))
+}
