@@ -40,19 +40,26 @@ pub fn minutes(t: &str) -> Option<u32> {
     (h < 24 && m < 60).then_some(h * 60 + m)
 }
 
-/// Time windows "HH:MM-HH:MM" (or with "to") in a text, as minutes.
+/// Time windows "HH:MM-HH:MM" (or "HH:MM to HH:MM") in a text, as minutes.
 fn windows(text: &str) -> Vec<(u32, u32)> {
-    let t = text.replace(" to ", "-").replace('–', "-");
-    let mut out = Vec::new();
+    let t = text.replace(" to ", "-").replace('\u{2013}', "-");
     let b = t.as_bytes();
+    // Matches on ASCII bytes only, so every slice below falls on character boundaries.
+    let clock = |k: usize| {
+        k + 5 <= b.len()
+            && b[k].is_ascii_digit()
+            && b[k + 1].is_ascii_digit()
+            && b[k + 2] == b':'
+            && b[k + 3].is_ascii_digit()
+            && b[k + 4].is_ascii_digit()
+    };
+    let mut out = Vec::new();
     let mut i = 0;
     while i + 11 <= b.len() {
-        if let (Some(a), Some(c)) = (
-            minutes(&t[i..i + 5]),
-            t.get(i + 5..i + 6)
-                .filter(|s| *s == "-")
-                .and_then(|_| minutes(&t[i + 6..i + 11])),
-        ) && t[i..i + 5].as_bytes()[2] == b':'
+        if clock(i)
+            && b[i + 5] == b'-'
+            && clock(i + 6)
+            && let (Some(a), Some(c)) = (minutes(&t[i..i + 5]), minutes(&t[i + 6..i + 11]))
         {
             out.push((a, c));
             i += 11;
@@ -303,5 +310,6 @@ mod tests {
             vec![(480, 600), (810, 840)]
         );
         assert_eq!(minutes("25:00"), None);
+        assert_eq!(windows("café: 07:15-07:45 é"), vec![(435, 465)]);
     }
 }
