@@ -1,6 +1,8 @@
 //! `mllm-search`: the command-line front end. Thin by design: parsing, messages and exit codes
 //! live here, everything else in the library crates.
 
+mod mllm_cmd;
+
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -32,6 +34,15 @@ enum Command {
     /// Waypoint maps: build one from an environment or a ROS map, or show one.
     #[command(subcommand)]
     Map(MapCommand),
+    /// Model endpoints: check that one answers region-scoring requests properly.
+    #[command(subcommand)]
+    Mllm(MllmCommand),
+}
+
+#[derive(Subcommand)]
+enum MllmCommand {
+    /// Send one real region-scoring request for the built-in hospital and print the checked answer.
+    Check(Box<mllm_cmd::CheckArgs>),
 }
 
 #[derive(Subcommand)]
@@ -132,6 +143,7 @@ fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Map(MapCommand::Build(args)) => build(*args),
         Command::Map(MapCommand::Show { dir }) => show(&dir),
+        Command::Mllm(MllmCommand::Check(args)) => mllm_cmd::check(*args),
     }
 }
 

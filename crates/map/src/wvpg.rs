@@ -428,6 +428,15 @@ fn spread_markers(anchors: &[(f32, f32)], radius: f32, lay: &Layout) -> Vec<(f32
     pos
 }
 
+/// The waypoint map encoded as PNG bytes, as sent to a model.
+pub fn render_png(grid: &OccupancyGrid, graph: &WaypointGraph, opts: &RenderOptions) -> Vec<u8> {
+    let img = render_waypoint_map(grid, graph, opts);
+    let mut out = std::io::Cursor::new(Vec::new());
+    img.write_to(&mut out, image::ImageFormat::Png)
+        .expect("PNG encoding to memory");
+    out.into_inner()
+}
+
 fn draw_legend(
     img: &mut RgbImage,
     lay: &Layout,

@@ -4,14 +4,19 @@
 //! answers region-scoring requests (Fig. 3) from the structured task the planner attaches, with
 //! documented rules (`docs/offline-reasoner.md`):
 //!
-//! - likelihood (0-10): a database line or the query that names the region and whose time
-//!   window holds the current time gives 10; one whose window has passed or not begun gives 3;
+//! - likelihood (0-10): a database line about the person (it names them; any line when the
+//!   query names nobody) or the query itself that names the region and whose time window holds
+//!   the current time gives 10; one whose window has passed or not begun gives 3;
 //!   one with no time gives 6; a line saying the region is closed, cancelled or empty gives 0.
 //!   Otherwise the TF-IDF cosine of query and context against the region's name, description and
-//!   objects, scaled to 0-5.
-//! - proximity (0-10): 10 for the nearest region, falling linearly to 0 for the farthest.
-//! - recency (0-10): 10 for regions not searched yet; the most recently searched gets 0, the one
-//!   before 5, then 6.7, 7.5, ... (10 (1 - 1/k) for the k-th most recent).
+//!   objects, scaled so the most similar region gets 3.
+//! - proximity (0-5): 5 for the nearest region, falling linearly to 0 for the farthest.
+//! - recency (0-5): 5 for regions not searched yet; the most recently searched gets 0, the one
+//!   before 2.5, then 3.3, 3.75, ... (5 (1 - 1/k) for the k-th most recent).
+//!
+//! Proximity and recency use half the range on purpose: under eq. 7's plain sum they break ties
+//! between equally likely regions and steer away from repeats, but never outweigh a schedule
+//! entry that places the person somewhere now.
 
 use std::time::Instant;
 
@@ -81,6 +86,27 @@ fn mentions(text: &str, name: &str) -> bool {
     !words.is_empty() && words.iter().all(|w| tokens(&t).contains(w))
 }
 
+/// Name tokens of the person sought: capitalised words of the query that are not titles,
+/// imperatives or region words ("Find Dr. Maya Rivera" gives maya, rivera).
+fn person_names(query: &str, regions: &[crate::task::RegionFacts]) -> Vec<String> {
+    const NOT_NAMES: [&str; 14] = [
+        "find", "tell", "please", "locate", "search", "look", "bring", "ask", "dr", "mr", "mrs",
+        "ms", "prof", "nurse",
+    ];
+    let region_words: Vec<String> = regions.iter().flat_map(|r| tokens(&r.name)).collect();
+    let mut out: Vec<String> = query
+        .split(|c: char| !c.is_alphanumeric())
+        .filter(|w| {
+            w.chars().next().is_some_and(char::is_uppercase)
+                && w.chars().skip(1).any(char::is_lowercase)
+        })
+        .map(str::to_lowercase)
+        .filter(|w| !NOT_NAMES.contains(&w.as_str()) && !region_words.contains(w) && w.len() > 1)
+        .collect();
+    out.dedup();
+    out
+}
+
 const NEGATIVE: [&str; 7] = [
     "closed",
     "cancelled",
@@ -130,7 +156,10 @@ pub fn score_regions(task: &RegionScoringTask) -> Value {
         .iter()
         .map(|r| r.distance_m)
         .fold(f64::INFINITY, f64::min);
-    let mut out = Vec::new();
+    let mut out = serde_json::Map::new();
+    let names = person_names(&task.query, &task.regions);
+    // A line is about the person if it names them (or if the query names nobody).
+    let about = |t: &str| names.is_empty() || tokens(t).iter().any(|w| names.contains(w));
     for (i, r) in task.regions.iter().enumerate() {
         let mut likelihood: Option<(f64, String)> = None;
         for t in &texts {
@@ -138,7 +167,11 @@ pub fn score_regions(task: &RegionScoringTask) -> Value {
                 continue;
             }
             let lower = t.to_lowercase();
-            let (score, why) = if NEGATIVE.iter().any(|n| lower.contains(n)) {
+            let negative = NEGATIVE.iter().any(|n| lower.contains(n));
+            if !negative && !about(t) {
+                continue;
+            }
+            let (score, why) = if negative {
                 (0.0, format!("the database rules it out: \"{t}\""))
             } else {
                 match (now, windows(t).as_slice()) {
@@ -162,35 +195,33 @@ pub fn score_regions(task: &RegionScoringTask) -> Value {
             }
         }
         let (l, why_l) = likelihood.unwrap_or_else(|| {
-            let s = if max_sem > 0.0 { 5.0 * sem_score(i) / max_sem } else { 0.0 };
+            let s = if max_sem > 0.0 { 3.0 * sem_score(i) / max_sem } else { 0.0 };
             (s, format!("no database line names it; similarity of query and context to its name, description and objects gives {s:.1}"))
         });
         let p = if dmax > dmin {
-            10.0 * (dmax - r.distance_m) / (dmax - dmin)
+            5.0 * (dmax - r.distance_m) / (dmax - dmin)
         } else {
-            10.0
+            5.0
         };
         let last = task.history.iter().rev().position(|v| v.region == r.name);
         let (rc, why_r) = match last {
-            None => (10.0, "not searched yet".to_string()),
+            None => (5.0, "not searched yet".to_string()),
             Some(k) => (
-                10.0 * (1.0 - 1.0 / (k as f64 + 1.0)),
+                5.0 * (1.0 - 1.0 / (k as f64 + 1.0)),
                 format!("searched {} visit(s) ago", k + 1),
             ),
         };
-        out.push(json!({
-            "region": r.name,
-            "likelihood": round1(l),
-            "proximity": round1(p),
-            "recency": round1(rc),
-            "reason": format!("Likelihood: {why_l}. Proximity: {:.0} m away. Recency: {why_r}.", r.distance_m),
-        }));
+        out.insert(
+            r.name.clone(),
+            json!({
+                "likelihood": l.round() as u32,
+                "proximity": p.round() as u32,
+                "recency": rc.round() as u32,
+                "reason": format!("Likelihood: {why_l}. Proximity: {:.0} m away. Recency: {why_r}.", r.distance_m),
+            }),
+        );
     }
     json!({ "regions": out })
-}
-
-fn round1(x: f64) -> f64 {
-    (x * 10.0).round() / 10.0
 }
 
 impl Mllm for OfflineReasoner {
@@ -268,25 +299,19 @@ mod tests {
     }
 
     fn by_name(v: &Value, n: &str) -> Value {
-        v["regions"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .find(|r| r["region"] == n)
-            .unwrap()
-            .clone()
+        v["regions"][n].clone()
     }
 
     #[test]
     fn schedule_at_the_current_time_wins() {
         let v = score_regions(&task());
-        assert_eq!(by_name(&v, "Operating Room")["likelihood"], 10.0);
-        assert_eq!(by_name(&v, "Patient Ward")["likelihood"], 3.0);
-        assert_eq!(by_name(&v, "Staff Lounge")["likelihood"], 0.0);
-        assert_eq!(by_name(&v, "Main Lobby")["proximity"], 10.0);
-        assert_eq!(by_name(&v, "Operating Room")["proximity"], 0.0);
-        assert_eq!(by_name(&v, "Patient Ward")["recency"], 0.0);
-        assert_eq!(by_name(&v, "Main Lobby")["recency"], 10.0);
+        assert_eq!(by_name(&v, "Operating Room")["likelihood"], 10);
+        assert_eq!(by_name(&v, "Patient Ward")["likelihood"], 3);
+        assert_eq!(by_name(&v, "Staff Lounge")["likelihood"], 0);
+        assert_eq!(by_name(&v, "Main Lobby")["proximity"], 5);
+        assert_eq!(by_name(&v, "Operating Room")["proximity"], 0);
+        assert_eq!(by_name(&v, "Patient Ward")["recency"], 0);
+        assert_eq!(by_name(&v, "Main Lobby")["recency"], 5);
     }
 
     #[test]
@@ -301,6 +326,19 @@ mod tests {
             .complete(&MllmRequest::new(REGION_SCORES, "s", "u"))
             .unwrap_err();
         assert!(e.to_string().contains("structured task"));
+    }
+
+    #[test]
+    fn other_peoples_bookings_do_not_count() {
+        let mut t = task();
+        t.context
+            .push("Room booking: Main Lobby reserved 10:00-11:00 for Dr. Okafor.".into());
+        let v = score_regions(&t);
+        assert!(by_name(&v, "Main Lobby")["likelihood"].as_f64().unwrap() <= 3.0);
+        assert_eq!(
+            person_names(&t.query, &t.regions),
+            vec!["rivera".to_string()]
+        );
     }
 
     #[test]

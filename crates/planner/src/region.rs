@@ -5,7 +5,6 @@
 use std::collections::HashSet;
 
 use mllm_search_map::bundle::GraphDocument;
-use mllm_search_map::wvpg_text::render_text;
 use mllm_search_mllm::task::{REGION_SCORES, RegionFacts, RegionScoringTask, Visit};
 use mllm_search_mllm::{MllmRequest, PngImage};
 use serde::{Deserialize, Serialize};
@@ -93,21 +92,23 @@ pub fn region_task(inp: &RegionInputs) -> RegionScoringTask {
     }
 }
 
-/// JSON Schema of the answer: a list of regions whose names are the map's.
+/// JSON Schema of the answer: an object keyed by region name, so that every region appears
+/// exactly once even under grammar-constrained decoding (a list, as printed in Fig. 3, lets a
+/// small model repeat or skip regions), with integer scores 0-10 as enums, which constrained
+/// decoders enforce where they ignore `minimum`/`maximum`.
 pub fn region_schema(names: &[String]) -> Value {
-    let score = json!({"type": "number", "minimum": 0, "maximum": 10});
+    let score = json!({"type": "integer", "enum": (0..=10).collect::<Vec<u32>>()});
+    let entry = json!({
+        "type": "object",
+        "required": ["likelihood", "proximity", "recency", "reason"],
+        "properties": {"likelihood": score, "proximity": score, "recency": score, "reason": {"type": "string"}}
+    });
+    let props: serde_json::Map<String, Value> =
+        names.iter().map(|n| (n.clone(), entry.clone())).collect();
     json!({
         "type": "object",
         "required": ["regions"],
-        "properties": {"regions": {"type": "array", "minItems": names.len(), "maxItems": names.len(), "items": {
-            "type": "object",
-            "required": ["region", "likelihood", "proximity", "recency", "reason"],
-            "properties": {
-                "region": {"type": "string", "enum": names},
-                "likelihood": score, "proximity": score, "recency": score,
-                "reason": {"type": "string"}
-            }
-        }}}
+        "properties": {"regions": {"type": "object", "required": names, "additionalProperties": false, "properties": props}}
     })
 }
 
@@ -145,15 +146,36 @@ pub fn region_request(inp: &RegionInputs, view: MapView, image: Option<&[u8]>) -
         })
         .collect::<Vec<_>>()
         .join("; ");
+    // Text-only models get the facts the picture shows that matter for choosing a region: each
+    // region with its travel distance on the waypoint graph. The full text map (every waypoint
+    // and edge) is for the waypoint planner; here it would only cost tokens.
+    let regions_text = task
+        .regions
+        .iter()
+        .map(|r| {
+            format!(
+                "- {} ({:.0} m away): {}",
+                r.name,
+                r.distance_m,
+                if r.description.is_empty() {
+                    "no description"
+                } else {
+                    &r.description
+                }
+            )
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
     let map = match view {
         MapView::Image => {
             "The attached image is the waypoint map with numbered waypoints and region labels.\n"
                 .to_string()
         }
-        MapView::Text => format!("The waypoint map:\n{}", render_text(inp.doc)),
+        MapView::Text => {
+            format!("The regions, with travel distances from your waypoint:\n{regions_text}\n")
+        }
         MapView::Both => format!(
-            "The attached image is the waypoint map; the same map as text:\n{}",
-            render_text(inp.doc)
+            "The attached image is the waypoint map. The regions, with travel distances from your waypoint:\n{regions_text}\n"
         ),
     };
     let user = REGION_PROMPT
@@ -187,20 +209,16 @@ pub fn region_request(inp: &RegionInputs, view: MapView, image: Option<&[u8]>) -
     req
 }
 
-/// Domain check of an answer: every region exactly once, no unknown names, finite scores.
+/// Domain check of an answer: every region exactly once, no unknown names, scores 0-10. Both the
+/// keyed form of [`region_schema`] and the list form printed in Fig. 3 are understood.
 pub fn check_region_answer(names: &[String]) -> impl Fn(&Value) -> Result<(), String> + '_ {
     move |v: &Value| {
-        let items = v["regions"]
-            .as_array()
-            .ok_or("the answer has no \"regions\" list")?;
+        let items = entries(v).ok_or("the answer has no \"regions\" object")?;
         let mut seen = HashSet::new();
-        for (i, it) in items.iter().enumerate() {
-            let n = it["region"]
-                .as_str()
-                .ok_or(format!("regions[{i}] has no region name"))?;
+        for (n, it) in &items {
             if !names.iter().any(|x| x == n) {
                 return Err(format!(
-                    "regions[{i}] names {n:?}, which is not a region of this map; the regions are {}",
+                    "the answer names {n:?}, which is not a region of this map; the regions are {}",
                     names.join(", ")
                 ));
             }
@@ -210,8 +228,11 @@ pub fn check_region_answer(names: &[String]) -> impl Fn(&Value) -> Result<(), St
                 ));
             }
             for k in ["likelihood", "proximity", "recency"] {
-                if !it[k].as_f64().is_some_and(f64::is_finite) {
-                    return Err(format!("regions[{i}].{k} is not a number"));
+                if !it[k].as_f64().is_some_and(|x| (0.0..=10.0).contains(&x)) {
+                    return Err(format!(
+                        "{n}: {k} must be a number from 0 to 10, got {}",
+                        it[k]
+                    ));
                 }
             }
         }
@@ -230,6 +251,19 @@ pub fn check_region_answer(names: &[String]) -> impl Fn(&Value) -> Result<(), St
             ));
         }
         Ok(())
+    }
+}
+
+/// (name, scores) pairs of either answer form, in answer order.
+fn entries(v: &Value) -> Option<Vec<(String, Value)>> {
+    match &v["regions"] {
+        Value::Object(m) => Some(m.iter().map(|(k, x)| (k.clone(), x.clone())).collect()),
+        Value::Array(a) => Some(
+            a.iter()
+                .map(|x| (x["region"].as_str().unwrap_or("").to_string(), x.clone()))
+                .collect(),
+        ),
+        _ => None,
     }
 }
 
@@ -257,12 +291,11 @@ impl RegionScore {
 
 /// The scores of a checked answer, in answer order.
 pub fn region_scores(v: &Value) -> Vec<RegionScore> {
-    v["regions"]
-        .as_array()
+    entries(v)
+        .unwrap_or_default()
         .into_iter()
-        .flatten()
-        .map(|it| RegionScore {
-            region: it["region"].as_str().unwrap_or("").into(),
+        .map(|(region, it)| RegionScore {
+            region,
             likelihood: it["likelihood"].as_f64().unwrap_or(0.0),
             proximity: it["proximity"].as_f64().unwrap_or(0.0),
             recency: it["recency"].as_f64().unwrap_or(0.0),

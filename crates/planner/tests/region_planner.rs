@@ -39,7 +39,7 @@ fn offline_reasoner_follows_the_schedule() {
         history: &history,
     };
     let req = region_request(&inp, MapView::Text, None);
-    assert!(req.user.contains("Dr. Rivera") && req.user.contains("Waypoints (id"));
+    assert!(req.user.contains("Dr. Rivera") && req.user.contains("m away)"));
     let names: Vec<String> = doc.regions.iter().map(|r| r.name.clone()).collect();
     let answer = ask(&OfflineReasoner, &req, &check_region_answer(&names), 3).unwrap();
     assert_eq!(answer.reasks, 0);
@@ -63,6 +63,19 @@ fn bad_answers_are_named() {
         {"region": "Main Lobby", "likelihood": 1, "proximity": 2, "recency": 3, "reason": "r"},
         {"region": "ICU", "likelihood": 9, "proximity": 2, "recency": 3, "reason": "r"}]});
     assert!(check(&ok).is_ok());
+    let keyed = json!({"regions": {"Main Lobby": {"likelihood": 1, "proximity": 2, "recency": 3, "reason": "r"},
+        "ICU": {"likelihood": 9, "proximity": 2, "recency": 3, "reason": "r"}}});
+    assert!(check(&keyed).is_ok());
+    assert!(
+        mllm_search_mllm::schema::validate(
+            &keyed,
+            &mllm_search_planner::region::region_schema(&names)
+        )
+        .is_ok()
+    );
+    let out_of_range = json!({"regions": {"Main Lobby": {"likelihood": 1, "proximity": 20, "recency": 3, "reason": "r"},
+        "ICU": {"likelihood": 9, "proximity": 2, "recency": 3, "reason": "r"}}});
+    assert!(check(&out_of_range).unwrap_err().contains("proximity"));
     let missing = json!({"regions": [{"region": "ICU", "likelihood": 9, "proximity": 2, "recency": 3, "reason": "r"}]});
     assert!(
         check(&missing)
@@ -92,7 +105,7 @@ fn image_view_attaches_the_map() {
     };
     let req = region_request(&inp, MapView::Image, Some(&[1, 2, 3]));
     assert_eq!(req.images.len(), 1);
-    assert!(!req.user.contains("Waypoints (id"));
+    assert!(!req.user.contains("m away)"));
     let both = region_request(&inp, MapView::Both, Some(&[1, 2, 3]));
-    assert!(both.user.contains("Waypoints (id") && both.images.len() == 1);
+    assert!(both.user.contains("m away)") && both.images.len() == 1);
 }
