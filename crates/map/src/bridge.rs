@@ -15,6 +15,7 @@
 use std::collections::HashMap;
 
 use crate::bresenham::line_is_clear;
+use crate::union_find::union;
 
 /// Inputs of a bridging pass, all on the grid (cells, row-major from the bottom).
 pub struct BridgeInput<'a> {
@@ -135,13 +136,6 @@ pub fn bridge_components(inp: &BridgeInput) -> Bridges {
         }
     }
     let mut uf: Vec<usize> = (0..ncomp).collect();
-    fn find(uf: &mut [usize], mut a: usize) -> usize {
-        while uf[a] != a {
-            uf[a] = uf[uf[a]];
-            a = uf[a];
-        }
-        a
-    }
     let mut sets = ncomp;
     let mut best: HashMap<(usize, usize), Candidate> = HashMap::new();
     let mut d = 0u32;
@@ -176,9 +170,7 @@ pub fn bridge_components(inp: &BridgeInput) -> Bridges {
                         if (cost, a, b) < *e {
                             *e = (cost, a, b);
                         }
-                        let (ra, rb) = (find(&mut uf, comp_c), find(&mut uf, comp_j));
-                        if ra != rb {
-                            uf[ra] = rb;
+                        if union(&mut uf, comp_c, comp_j) {
                             sets -= 1;
                         }
                         continue;
@@ -209,11 +201,9 @@ pub fn bridge_components(inp: &BridgeInput) -> Bridges {
     let mut out = Bridges::default();
     let to_cell = |c: usize| (c % fw, c / fw);
     for ((ca, cb), (_, a, b)) in candidates {
-        let (ra, rb) = (find(&mut uf, ca), find(&mut uf, cb));
-        if ra == rb {
+        if !union(&mut uf, ca, cb) {
             continue;
         }
-        uf[ra] = rb;
         let trace = |mut c: usize| {
             let mut blocks = vec![c];
             while parent[c] != u8::MAX {

@@ -20,6 +20,7 @@ pub mod polygon;
 pub mod regions;
 pub mod ros;
 pub mod tmg;
+pub mod union_find;
 pub mod wvpg;
 pub mod wvpg_text;
 

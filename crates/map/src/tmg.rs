@@ -31,6 +31,7 @@ use crate::grid::{GridGeometry, OccupancyGrid};
 use crate::kmeans::kmeans;
 use crate::nearest_cell::nearest_cell;
 use crate::regions::{Region, region_at};
+use crate::union_find::{find, union};
 
 /// Parameters of the waypoint-graph build; every field has a default, so a config file may
 /// give only the ones it changes.
@@ -222,18 +223,8 @@ pub fn graph_components(
     edges: impl IntoIterator<Item = (usize, usize)>,
 ) -> (Vec<usize>, usize) {
     let mut uf: Vec<usize> = (0..n).collect();
-    fn find(uf: &mut [usize], mut a: usize) -> usize {
-        while uf[a] != a {
-            uf[a] = uf[uf[a]];
-            a = uf[a];
-        }
-        a
-    }
     for (a, b) in edges {
-        let (ra, rb) = (find(&mut uf, a), find(&mut uf, b));
-        if ra != rb {
-            uf[ra.max(rb)] = ra.min(rb);
-        }
+        union(&mut uf, a, b);
     }
     let mut label = vec![usize::MAX; n];
     let mut comp = vec![0; n];
