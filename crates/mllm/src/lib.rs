@@ -25,3 +25,5 @@ pub mod task;
 pub use backend::Mllm;
 pub use error::MllmError;
 pub use request::{MllmRequest, MllmResponse, PngImage, Usage};
+#[cfg(feature = "minilm")]
+pub mod minilm;
