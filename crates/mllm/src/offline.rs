@@ -1,8 +1,8 @@
 //! The offline reasoner: the embedded default when no model endpoint is configured.
 //!
 //! It is not an LLM and never claims to be one: every result names it `offline-reasoner/1`. It
-//! answers region-scoring requests (Fig. 3) from the structured task the planner attaches, with
-//! documented rules (`docs/offline-reasoner.md`):
+//! answers region-scoring (Fig. 3) and waypoint-path (Fig. 4, see [`rank_paths`]) requests from
+//! the structured task the planner attaches, with these rules for regions:
 //!
 //! - likelihood (0-10): a database line about the person (it names them; any line when the
 //!   query names nobody) or the query itself that names the region and whose time window holds
@@ -26,7 +26,7 @@ use crate::backend::Mllm;
 use crate::error::MllmError;
 use crate::rag::{Index, RagConfig, tokens};
 use crate::request::{MllmRequest, MllmResponse, Usage};
-use crate::task::{REGION_SCORES, RegionScoringTask};
+use crate::task::{PathTask, REGION_SCORES, RegionScoringTask, WAYPOINT_PATH};
 
 /// Name in every result.
 pub const OFFLINE_NAME: &str = "offline-reasoner/1";
@@ -224,6 +224,78 @@ pub fn score_regions(task: &RegionScoringTask) -> Value {
     json!({ "regions": out })
 }
 
+/// Ranks candidate paths (Fig. 4) and writes the best one as a step-by-step plan: a path scores
+/// by the objects along it that the query and context mention (words shared with their labels),
+/// 10 for the path passing the most such objects, less 5 per 100% of extra length over the
+/// shortest; ties go to the shorter path.
+pub fn rank_paths(task: &PathTask) -> Value {
+    let mut words: Vec<String> = tokens(&task.query);
+    for c in &task.context {
+        words.extend(tokens(c));
+    }
+    let objects_at = |w: usize| -> Vec<String> {
+        task.waypoint_objects
+            .iter()
+            .find(|o| o.waypoint == w)
+            .map(|o| o.objects.clone())
+            .unwrap_or_default()
+    };
+    let relevant = |label: &str| tokens(label).iter().any(|t| words.contains(t));
+    let shortest = task
+        .paths
+        .iter()
+        .map(|p| p.length_m)
+        .fold(f64::INFINITY, f64::min)
+        .max(1e-9);
+    let hits: Vec<usize> = task
+        .paths
+        .iter()
+        .map(|p| {
+            p.waypoints
+                .iter()
+                .skip(1)
+                .map(|&w| objects_at(w).iter().filter(|o| relevant(o)).count())
+                .sum()
+        })
+        .collect();
+    let max_hits = hits.iter().copied().max().unwrap_or(0);
+    let mut ranking: Vec<(usize, f64, String)> = task
+        .paths
+        .iter()
+        .zip(&hits)
+        .map(|(p, &h)| {
+            let rel = if max_hits > 0 { 10.0 * h as f64 / max_hits as f64 } else { 10.0 };
+            let extra = (p.length_m / shortest - 1.0).max(0.0);
+            let score = (rel - 5.0 * extra).clamp(0.0, 10.0);
+            let why = format!("passes {h} object(s) the query or context mentions; {:.0}% longer than the shortest", extra * 100.0);
+            (p.path_num, score, why)
+        })
+        .collect();
+    ranking.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+    let best = ranking.first().map(|r| r.0);
+    let path = task
+        .paths
+        .iter()
+        .find(|p| Some(p.path_num) == best)
+        .map(|p| p.waypoints.clone())
+        .unwrap_or_default();
+    let steps: Vec<Value> = path
+        .windows(2)
+        .map(|w| {
+            let objs = objects_at(w[1]);
+            json!({
+                "coordinate": w[0],
+                "next_waypoints": [{"waypoint": w[1], "objects": objs}],
+                "reason": if objs.iter().any(|o| relevant(o)) { "the next waypoint is near objects the search is about" } else { "on the way to the destination" },
+            })
+        })
+        .collect();
+    json!({
+        "ranking": ranking.iter().map(|(n, s, why)| json!({"path_num": n, "score": s.round() as u32, "reason": why})).collect::<Vec<_>>(),
+        "waypoints": steps,
+    })
+}
+
 impl Mllm for OfflineReasoner {
     fn name(&self) -> String {
         OFFLINE_NAME.into()
@@ -245,9 +317,15 @@ impl Mllm for OfflineReasoner {
                 })?;
                 score_regions(&t)
             }
+            WAYPOINT_PATH => {
+                let t: PathTask = serde_json::from_value(task.clone()).map_err(|e| {
+                    MllmError::Config(format!("waypoint-path task is malformed: {e}"))
+                })?;
+                rank_paths(&t)
+            }
             other => {
                 return Err(MllmError::Config(format!(
-                    "the offline reasoner does not answer {other:?} requests yet"
+                    "the offline reasoner does not answer {other:?} requests"
                 )));
             }
         };

@@ -44,10 +44,20 @@ fn embeddings_are_unit_vectors_that_rank_meaning() {
         related > unrelated + 0.2,
         "related {related} unrelated {unrelated}"
     );
-    let many: Vec<String> = (0..64).map(|i| format!("Schedule entry {i}: a meeting in room {i} at 10:{:02}.", i % 60)).collect();
+    let many: Vec<String> = (0..64)
+        .map(|i| {
+            format!(
+                "Schedule entry {i}: a meeting in room {i} at 10:{:02}.",
+                i % 60
+            )
+        })
+        .collect();
     let t0 = std::time::Instant::now();
     m.embed(&many).unwrap();
-    eprintln!("all-MiniLM-L6-v2: {:.1} ms per sentence over 64 short sentences", t0.elapsed().as_secs_f64() * 1e3 / 64.0);
+    eprintln!(
+        "all-MiniLM-L6-v2: {:.1} ms per sentence over 64 short sentences",
+        t0.elapsed().as_secs_f64() * 1e3 / 64.0
+    );
     // Batching must not change a sentence's embedding.
     let alone = m.embed(&texts[..1]).unwrap();
     assert!(cosine(&alone[0], &e[0]) > 0.9999);

@@ -5,3 +5,4 @@
 
 pub mod distance;
 pub mod region;
+pub mod waypoint;
