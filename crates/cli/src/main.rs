@@ -118,6 +118,13 @@ fn parse_point(s: &str) -> Result<[f64; 2], String> {
 }
 
 fn main() -> ExitCode {
+    // Die quietly when the reader of our output goes away (`mllm-search ... | head`), as Unix
+    // tools do, instead of panicking on a broken pipe.
+    #[cfg(unix)]
+    // SAFETY: restoring the default SIGPIPE disposition before any other thread exists.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     let level = match cli.verbose {
         0 => "warn",

@@ -14,7 +14,7 @@ use mllm_search_mllm::ask::ask;
 use mllm_search_mllm::meter::{Meter, PriceTable};
 use mllm_search_mllm::offline::OfflineReasoner;
 use mllm_search_mllm::openai::{OpenAiClient, OpenAiConfig, ResponseFormat};
-use mllm_search_mllm::rag::{Index, RagConfig, chunk};
+use mllm_search_mllm::rag::{Embedder, Index, OpenAiEmbedder, RagConfig, chunk};
 use mllm_search_mllm::record::{Recorder, Replay};
 use mllm_search_planner::region::{
     MapView, RegionInputs, check_region_answer, pick_region, region_request, region_scores,
@@ -71,10 +71,8 @@ impl MllmArgs {
                 let text = std::fs::read_to_string(p)
                     .with_context(|| format!("reading {}", p.display()))?;
                 Some(
-                    serde_json::from_value::<OpenAiConfig>(
-                        yaml_to_json(&text).with_context(|| format!("{}", p.display()))?,
-                    )
-                    .with_context(|| format!("{}: not an endpoint configuration", p.display()))?,
+                    serde_saphyr::from_str::<OpenAiConfig>(&text)
+                        .map_err(|e| anyhow::anyhow!("{}: {e}", p.display()))?,
                 )
             }
             None => None,
@@ -127,35 +125,6 @@ impl MllmArgs {
     }
 }
 
-fn yaml_to_json(text: &str) -> Result<serde_json::Value> {
-    // Endpoint files are small and flat; JSON is valid YAML, and `key: value` lines are read here.
-    if let Ok(v) = serde_json::from_str(text) {
-        return Ok(v);
-    }
-    let mut map = serde_json::Map::new();
-    for (i, line) in text.lines().enumerate() {
-        let line = line.split('#').next().unwrap_or("").trim();
-        if line.is_empty() {
-            continue;
-        }
-        let (k, v) = line
-            .split_once(':')
-            .with_context(|| format!("line {}: expected `key: value`", i + 1))?;
-        let v = v.trim().trim_matches('"');
-        let value = if let Ok(n) = v.parse::<f64>() {
-            serde_json::json!(n)
-        } else if v == "true" || v == "false" {
-            serde_json::json!(v == "true")
-        } else if v == "null" || v.is_empty() {
-            serde_json::Value::Null
-        } else {
-            serde_json::json!(v)
-        };
-        map.insert(k.trim().to_string(), value);
-    }
-    Ok(serde_json::Value::Object(map))
-}
-
 struct Boxed(Box<dyn Mllm>);
 
 impl Mllm for Boxed {
@@ -189,6 +158,64 @@ pub struct CheckArgs {
     /// How the map is shown: image, text or both (default: image for vision models, else text).
     #[arg(long)]
     pub view: Option<String>,
+    /// Retrieval embedding: tfidf (default, needs nothing), minilm[:DIR] (all-MiniLM-L6-v2
+    /// in-process; needs the `minilm` build feature), or openai:MODEL / compatible:MODEL with
+    /// --embeddings-url.
+    #[arg(long, default_value = "tfidf")]
+    pub embedder: String,
+    /// Base URL of an OpenAI-compatible `/v1/embeddings` server for --embedder compatible:MODEL.
+    #[arg(long)]
+    pub embeddings_url: Option<String>,
+}
+
+/// A retrieval index, the embedder to query it with (none for TF-IDF), and its name.
+type Retrieval = (Index, Option<Box<dyn Embedder>>, String);
+
+/// The retrieval index of `chunks` for an `--embedder` choice, and the embedder to query it with.
+fn make_index(embedder: &str, url: Option<&str>, chunks: Vec<String>) -> Result<Retrieval> {
+    if embedder == "tfidf" {
+        return Ok((Index::lexical(chunks), None, "tf-idf".into()));
+    }
+    let e: Box<dyn Embedder> = if let Some(model) = embedder.strip_prefix("openai:") {
+        Box::new(OpenAiEmbedder::new(
+            url.unwrap_or("https://api.openai.com/v1"),
+            model,
+            Some("OPENAI_API_KEY"),
+            60.0,
+        )?)
+    } else if let Some(model) = embedder.strip_prefix("compatible:") {
+        let url = url
+            .ok_or_else(|| anyhow::anyhow!("--embedder compatible:MODEL needs --embeddings-url"))?;
+        Box::new(OpenAiEmbedder::new(url, model, None, 60.0)?)
+    } else if embedder == "minilm" || embedder.starts_with("minilm:") {
+        minilm_embedder(embedder.strip_prefix("minilm:"))?
+    } else {
+        bail!(
+            "--embedder {embedder:?}: expected tfidf, minilm[:DIR], openai:MODEL or compatible:MODEL"
+        )
+    };
+    let name = e.name();
+    let index = Index::dense(chunks, e.as_ref())?;
+    Ok((index, Some(e), name))
+}
+
+#[cfg(feature = "minilm")]
+fn minilm_embedder(dir: Option<&str>) -> Result<Box<dyn Embedder>> {
+    use mllm_search_mllm::minilm::MiniLm;
+    let dir = dir
+        .map(PathBuf::from)
+        .or_else(MiniLm::default_dir)
+        .ok_or_else(|| {
+            anyhow::anyhow!("no model folder: give minilm:DIR or set MLLM_SEARCH_MINILM")
+        })?;
+    Ok(Box::new(MiniLm::load(&dir)?))
+}
+
+#[cfg(not(feature = "minilm"))]
+fn minilm_embedder(_dir: Option<&str>) -> Result<Box<dyn Embedder>> {
+    bail!(
+        "this binary was built without the minilm feature; rebuild with `cargo build --release -p mllm-search --features minilm`"
+    )
 }
 
 /// The sample search the check sends: a surgeon whose schedule says where she is.
@@ -231,9 +258,22 @@ pub fn check(args: CheckArgs) -> Result<()> {
         },
     );
     let entries: Vec<String> = DATABASE.iter().map(|s| s.to_string()).collect();
-    let index = Index::lexical(chunk(&entries, 60));
+    let (index, embedder, embedder_name) = make_index(
+        &args.embedder,
+        args.embeddings_url.as_deref(),
+        chunk(&entries, 60),
+    )?;
+    // Dense cosines sit higher than TF-IDF ones for unrelated text, so they get a higher floor.
+    let rag = RagConfig {
+        threshold: if embedder.is_some() {
+            0.3
+        } else {
+            RagConfig::default().threshold
+        },
+        ..RagConfig::default()
+    };
     let context: Vec<String> = index
-        .retrieve(QUERY, &RagConfig::default(), None)?
+        .retrieve(QUERY, &rag, embedder.as_deref())?
         .into_iter()
         .map(|r| r.text)
         .collect();
@@ -263,7 +303,7 @@ pub fn check(args: CheckArgs) -> Result<()> {
         }
     );
     println!(
-        "retrieved   {} of {} database entries",
+        "retrieved   {} of {} database entries ({embedder_name})",
         context.len(),
         entries.len()
     );

@@ -297,3 +297,50 @@ fn a_missing_key_variable_is_a_config_error() {
     .unwrap();
     assert!(e.to_string().contains("MLLM_SEARCH_SURELY_UNSET_VAR"));
 }
+
+#[test]
+fn embeddings_endpoint_feeds_a_dense_index() {
+    use mllm_search_mllm::rag::{Index, OpenAiEmbedder, RagConfig};
+    // Two chunks and then the query: the query's vector is closest to the second chunk.
+    let chunks = json!({"data": [{"index": 0, "embedding": [1.0, 0.0]}, {"index": 1, "embedding": [0.0, 1.0]}]});
+    let query = json!({"data": [{"index": 0, "embedding": [0.1, 0.9]}]});
+    let s = serve(
+        vec![
+            Reply::Http(200, vec![], chunks.to_string()),
+            Reply::Http(200, vec![], query.to_string()),
+        ],
+        3,
+    );
+    let e = OpenAiEmbedder::new(&s.url, "text-embedding-3-small", None, 5.0).unwrap();
+    let idx = Index::dense(vec!["a".into(), "b".into()], &e).unwrap();
+    let r = idx
+        .retrieve(
+            "q",
+            &RagConfig {
+                top_k: 1,
+                threshold: 0.0,
+                ..RagConfig::default()
+            },
+            Some(&e),
+        )
+        .unwrap();
+    assert_eq!(r[0].index, 1);
+    assert!(s.requests.lock().unwrap()[0].contains("/v1/embeddings"));
+    let bad = serve(vec![Reply::Http(404, vec![], "no such model".into())], 1);
+    let e = OpenAiEmbedder::new(&bad.url, "nope", None, 5.0).unwrap();
+    assert!(matches!(
+        Index::dense(vec!["a".into()], &e),
+        Err(MllmError::Http { status: 404, .. })
+    ));
+}
+
+#[test]
+fn config_files_parse_with_defaults() {
+    let cfg: OpenAiConfig = serde_json::from_value(json!({"base_url": "http://127.0.0.1:1/v1", "model": "m", "response_format": "json_object"})).unwrap();
+    assert_eq!(cfg.response_format, ResponseFormat::JsonObject);
+    assert_eq!(cfg.max_retries, OpenAiConfig::default().max_retries);
+    assert!(
+        serde_json::from_value::<OpenAiConfig>(json!({"base_ur": "x"})).is_err(),
+        "unknown keys are errors"
+    );
+}
