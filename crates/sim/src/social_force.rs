@@ -1,0 +1,181 @@
+//! The social force model of Helbing & Molnar (1995), "Social force model for pedestrian
+//! dynamics", with the parameter values common simulators use: relaxation time 0.5 s, desired
+//! speed about 1.3 m/s (capped at 1.3 times), pedestrian repulsion V0 = 2.1 m^2/s^2 with range
+//! sigma = 0.3 m over an elliptical potential with step time 2 s, wall repulsion U0 = 10 m^2/s^2
+//! with range R = 0.2 m, a 200 degree field of view with weight 0.5 behind, body radius 0.35 m.
+//!
+//! Each step: f = (v0 e - v) / tau + sum_b w(f_ab) f_ab + f_wall, v += f dt (speed capped),
+//! x += v dt (semi-implicit Euler).
+
+use serde::{Deserialize, Serialize};
+
+use crate::wall_field::WallField;
+
+/// Model parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SocialForceParams {
+    /// Relaxation time tau, s.
+    pub tau: f64,
+    /// Pedestrian repulsion strength V0, m^2/s^2.
+    pub v0: f64,
+    /// Pedestrian repulsion range sigma, m.
+    pub sigma: f64,
+    /// Step time of the elliptical potential, s.
+    pub step_time: f64,
+    /// Wall repulsion strength U0, m^2/s^2.
+    pub u0: f64,
+    /// Wall repulsion range R, m.
+    pub r: f64,
+    /// Field of view, degrees.
+    pub fov_deg: f64,
+    /// Weight of forces from outside the field of view.
+    pub out_of_view: f64,
+    /// Cap on speed as a multiple of the desired speed.
+    pub max_speed_factor: f64,
+    /// Integration step, s.
+    pub dt: f64,
+}
+
+impl Default for SocialForceParams {
+    fn default() -> SocialForceParams {
+        SocialForceParams {
+            tau: 0.5,
+            v0: 2.1,
+            sigma: 0.3,
+            step_time: 2.0,
+            u0: 10.0,
+            r: 0.2,
+            fov_deg: 200.0,
+            out_of_view: 0.5,
+            max_speed_factor: 1.3,
+            dt: 0.05,
+        }
+    }
+}
+
+/// One walking person.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Pedestrian {
+    /// Position, m.
+    pub pos: (f64, f64),
+    /// Velocity, m/s.
+    pub vel: (f64, f64),
+    /// Where they walk to (the next point of their route); `None` stands still.
+    pub goal: Option<(f64, f64)>,
+    /// Desired speed v0, m/s.
+    pub desired_speed: f64,
+    /// Body radius, m.
+    pub radius: f64,
+}
+
+impl Pedestrian {
+    /// A person standing at `pos` with the model's usual desired speed and radius.
+    pub fn new(pos: (f64, f64)) -> Pedestrian {
+        Pedestrian {
+            pos,
+            vel: (0.0, 0.0),
+            goal: None,
+            desired_speed: 1.3,
+            radius: 0.35,
+        }
+    }
+}
+
+fn potential(p: &SocialForceParams, r: (f64, f64), vb: (f64, f64)) -> f64 {
+    // Semi-minor axis b of the ellipse through a's position around b's next step.
+    let speed = vb.0.hypot(vb.1);
+    let step = speed * p.step_time;
+    let (ex, ey) = if speed > 1e-9 {
+        (vb.0 / speed, vb.1 / speed)
+    } else {
+        (0.0, 0.0)
+    };
+    let d1 = r.0.hypot(r.1);
+    let d2 = (r.0 - step * ex).hypot(r.1 - step * ey);
+    let b2 = ((d1 + d2).powi(2) - step * step).max(0.0);
+    let b = b2.sqrt() / 2.0;
+    p.v0 * (-b / p.sigma).exp()
+}
+
+/// Repulsive force on a pedestrian at offset `r = x_a - x_b` from one moving with `vb`.
+pub fn pedestrian_force(p: &SocialForceParams, r: (f64, f64), vb: (f64, f64)) -> (f64, f64) {
+    let h = 1e-3;
+    let dvx = (potential(p, (r.0 + h, r.1), vb) - potential(p, (r.0 - h, r.1), vb)) / (2.0 * h);
+    let dvy = (potential(p, (r.0, r.1 + h), vb) - potential(p, (r.0, r.1 - h), vb)) / (2.0 * h);
+    (-dvx, -dvy)
+}
+
+/// Advances all pedestrians by one step `p.dt`. The robot and other non-walking bodies can be
+/// passed as `obstacles` (position, velocity) that push people but are not moved.
+pub fn step(
+    people: &mut [Pedestrian],
+    obstacles: &[((f64, f64), (f64, f64))],
+    walls: &WallField,
+    p: &SocialForceParams,
+) {
+    let cos_half = (p.fov_deg.to_radians() / 2.0).cos();
+    let forces: Vec<(f64, f64)> = (0..people.len())
+        .map(|a| {
+            let me = &people[a];
+            let mut f = (0.0, 0.0);
+            let mut heading = (0.0, 0.0);
+            if let Some(g) = me.goal {
+                let (dx, dy) = (g.0 - me.pos.0, g.1 - me.pos.1);
+                let d = dx.hypot(dy);
+                let e = if d > 1e-9 {
+                    (dx / d, dy / d)
+                } else {
+                    (0.0, 0.0)
+                };
+                heading = e;
+                // Slow down on arrival instead of orbiting the goal.
+                let v0 = me.desired_speed * (d / 0.5).min(1.0);
+                f.0 += (v0 * e.0 - me.vel.0) / p.tau;
+                f.1 += (v0 * e.1 - me.vel.1) / p.tau;
+            } else {
+                f.0 -= me.vel.0 / p.tau;
+                f.1 -= me.vel.1 / p.tau;
+            }
+            let others = people
+                .iter()
+                .enumerate()
+                .filter(|(b, _)| *b != a)
+                .map(|(_, o)| (o.pos, o.vel))
+                .chain(obstacles.iter().copied());
+            for (pos, vel) in others {
+                let r = (me.pos.0 - pos.0, me.pos.1 - pos.1);
+                if r.0.hypot(r.1) > 6.0 {
+                    continue;
+                }
+                let fab = pedestrian_force(p, r, vel);
+                // In view when the source lies ahead of the walking direction.
+                let to_source = (-r.0, -r.1);
+                let n = to_source.0.hypot(to_source.1).max(1e-9);
+                let in_view = heading == (0.0, 0.0)
+                    || (heading.0 * to_source.0 + heading.1 * to_source.1) / n >= cos_half;
+                let w = if in_view { 1.0 } else { p.out_of_view };
+                f.0 += w * fab.0;
+                f.1 += w * fab.1;
+            }
+            // Wall repulsion: U(d) = U0 exp(-d / R) on the distance from the body's edge.
+            let d = (walls.distance(me.pos.0, me.pos.1) - me.radius).max(0.0);
+            let away = walls.away(me.pos.0, me.pos.1);
+            let mag = p.u0 / p.r * (-d / p.r).exp();
+            f.0 += mag * away.0;
+            f.1 += mag * away.1;
+            f
+        })
+        .collect();
+    for (me, f) in people.iter_mut().zip(forces) {
+        me.vel.0 += f.0 * p.dt;
+        me.vel.1 += f.1 * p.dt;
+        let vmax = me.desired_speed * p.max_speed_factor;
+        let s = me.vel.0.hypot(me.vel.1);
+        if s > vmax {
+            me.vel = (me.vel.0 * vmax / s, me.vel.1 * vmax / s);
+        }
+        me.pos.0 += me.vel.0 * p.dt;
+        me.pos.1 += me.vel.1 * p.dt;
+    }
+}
