@@ -106,11 +106,14 @@ pub fn pedestrian_force(p: &SocialForceParams, r: (f64, f64), vb: (f64, f64)) ->
     (-dvx, -dvy)
 }
 
+/// A body that pushes people but is not moved by them (the robot): position and velocity.
+pub type Body = ((f64, f64), (f64, f64));
+
 /// Advances all pedestrians by one step `p.dt`. The robot and other non-walking bodies can be
 /// passed as `obstacles` (position, velocity) that push people but are not moved.
 pub fn step(
     people: &mut [Pedestrian],
-    obstacles: &[((f64, f64), (f64, f64))],
+    obstacles: &[Body],
     walls: &WallField,
     p: &SocialForceParams,
 ) {
