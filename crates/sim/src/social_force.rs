@@ -1,11 +1,21 @@
 //! The social force model of Helbing & Molnar (1995), "Social force model for pedestrian
 //! dynamics", with the parameter values common simulators use: relaxation time 0.5 s, desired
 //! speed about 1.3 m/s (capped at 1.3 times), pedestrian repulsion V0 = 2.1 m^2/s^2 with range
-//! sigma = 0.3 m over an elliptical potential with step time 2 s, wall repulsion U0 = 10 m^2/s^2
-//! with range R = 0.2 m, a 200 degree field of view with weight 0.5 behind, body radius 0.35 m.
+//! sigma = 0.3 m over an elliptical potential with step time 2 s, a 200 degree field of view with
+//! weight 0.5 behind, body radius 0.3 m.
+//!
+//! Walls: the 1995 wall term (U0 = 10 m^2/s^2, R = 0.2 m on the centre's distance) pushes back
+//! 5.3 m/s^2 at the middle of a 0.9 m door, twice the driving force, so nobody could enter a
+//! hospital room. We use the body-edge form of Helbing, Farkas & Vicsek (2000),
+//! A exp((r - d) / B), with A = 5 m/s^2 and B = 0.1 m: people stop about 0.37 m from a wall they
+//! walk at, pass 0.9 m doors, and the force stays soft enough for 0.05 s steps.
 //!
 //! Each step: f = (v0 e - v) / tau + sum_b w(f_ab) f_ab + f_wall, v += f dt (speed capped),
-//! x += v dt (semi-implicit Euler).
+//! x += v dt (semi-implicit Euler). To keep walkers from stalling where the driving and wall
+//! forces cancel (the model's known local minima, worst in doorways), the wall force loses its
+//! component against the walking direction when the walker follows a route planned on the floor
+//! grid with room for a body (`walkable_route`), where that component is never needed to keep
+//! people out of walls.
 
 use serde::{Deserialize, Serialize};
 
@@ -23,9 +33,9 @@ pub struct SocialForceParams {
     pub sigma: f64,
     /// Step time of the elliptical potential, s.
     pub step_time: f64,
-    /// Wall repulsion strength U0, m^2/s^2.
+    /// Wall repulsion at contact A, m/s^2.
     pub u0: f64,
-    /// Wall repulsion range R, m.
+    /// Wall repulsion range B, m.
     pub r: f64,
     /// Field of view, degrees.
     pub fov_deg: f64,
@@ -44,8 +54,8 @@ impl Default for SocialForceParams {
             v0: 2.1,
             sigma: 0.3,
             step_time: 2.0,
-            u0: 10.0,
-            r: 0.2,
+            u0: 5.0,
+            r: 0.1,
             fov_deg: 200.0,
             out_of_view: 0.5,
             max_speed_factor: 1.3,
@@ -67,6 +77,11 @@ pub struct Pedestrian {
     pub desired_speed: f64,
     /// Body radius, m.
     pub radius: f64,
+    /// Whether `goal` is the end of the walk (slow down there) or a point on the way.
+    pub goal_is_final: bool,
+    /// Whether the straight line to `goal` is known to have room for the body (a route planned
+    /// on the floor grid); only then may walls not push the walker back.
+    pub walkable_route: bool,
 }
 
 impl Pedestrian {
@@ -77,7 +92,9 @@ impl Pedestrian {
             vel: (0.0, 0.0),
             goal: None,
             desired_speed: 1.3,
-            radius: 0.35,
+            radius: 0.3,
+            goal_is_final: true,
+            walkable_route: false,
         }
     }
 }
@@ -132,8 +149,12 @@ pub fn step(
                     (0.0, 0.0)
                 };
                 heading = e;
-                // Slow down on arrival instead of orbiting the goal.
-                let v0 = me.desired_speed * (d / 0.5).min(1.0);
+                // Slow down on arrival at the last point instead of orbiting it.
+                let v0 = if me.goal_is_final {
+                    me.desired_speed * (d / 0.5).min(1.0)
+                } else {
+                    me.desired_speed
+                };
                 f.0 += (v0 * e.0 - me.vel.0) / p.tau;
                 f.1 += (v0 * e.1 - me.vel.1) / p.tau;
             } else {
@@ -161,12 +182,21 @@ pub fn step(
                 f.0 += w * fab.0;
                 f.1 += w * fab.1;
             }
-            // Wall repulsion: U(d) = U0 exp(-d / R) on the distance from the body's edge.
-            let d = (walls.distance(me.pos.0, me.pos.1) - me.radius).max(0.0);
+            // Wall repulsion A exp((r - d) / B) on the centre's distance d from the nearest wall.
+            // On a walkable route the part that would push the walker back is dropped: such routes
+            // run over cells with room for a body, and at a door the nearest wall points are the
+            // jambs ahead, whose push would otherwise stop everyone in the doorway. Walls still
+            // push sideways, which centres people in doors and corridors.
+            let d = walls.distance(me.pos.0, me.pos.1);
             let away = walls.away(me.pos.0, me.pos.1);
-            let mag = p.u0 / p.r * (-d / p.r).exp();
-            f.0 += mag * away.0;
-            f.1 += mag * away.1;
+            let mag = p.u0 * ((me.radius - d) / p.r).exp();
+            let mut fw = (mag * away.0, mag * away.1);
+            let back = fw.0 * heading.0 + fw.1 * heading.1;
+            if me.walkable_route && back < 0.0 {
+                fw = (fw.0 - back * heading.0, fw.1 - back * heading.1);
+            }
+            f.0 += fw.0;
+            f.1 += fw.1;
             f
         })
         .collect();
