@@ -169,7 +169,8 @@ pub fn step(
                 .chain(obstacles.iter().copied());
             for (pos, vel) in others {
                 let r = (me.pos.0 - pos.0, me.pos.1 - pos.1);
-                if r.0.hypot(r.1) > 6.0 {
+                // Beyond 3 m the potential is below 1e-4 of its peak: skip the pair.
+                if r.0.hypot(r.1) > 3.0 {
                     continue;
                 }
                 let fab = pedestrian_force(p, r, vel);
