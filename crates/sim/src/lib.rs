@@ -4,6 +4,7 @@
 
 #![warn(missing_docs)]
 
+pub mod grid_astar;
 pub mod itinerary;
 pub mod person;
 pub mod social_force;

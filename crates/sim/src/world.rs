@@ -37,6 +37,7 @@ struct NavGrid {
     cols: usize,
     rows: usize,
     free: Vec<bool>,
+    scratch: std::cell::RefCell<crate::grid_astar::Scratch>,
 }
 
 /// Side of a routing cell, m.
@@ -71,6 +72,7 @@ impl NavGrid {
             cols,
             rows,
             free,
+            scratch: Default::default(),
         }
     }
 
@@ -94,39 +96,10 @@ impl NavGrid {
     /// ends are not connected.
     fn route(&self, from: (f64, f64), to: (f64, f64)) -> Option<Vec<(f64, f64)>> {
         let (a, b) = (self.nearest_free(from)?, self.nearest_free(to)?);
-        let (cols, rows) = (self.cols as i64, self.rows as i64);
-        let goal = self.centre(b);
-        let (cells, _) = pathfinding::prelude::astar(
-            &a,
-            |&i| {
-                let (x, y) = ((i % self.cols) as i64, (i / self.cols) as i64);
-                let mut next = Vec::with_capacity(8);
-                for (dx, dy, c) in [
-                    (1, 0, 10),
-                    (-1, 0, 10),
-                    (0, 1, 10),
-                    (0, -1, 10),
-                    (1, 1, 14),
-                    (-1, 1, 14),
-                    (1, -1, 14),
-                    (-1, -1, 14),
-                ] {
-                    let (nx, ny) = (x + dx, y + dy);
-                    if nx >= 0 && ny >= 0 && nx < cols && ny < rows {
-                        let j = (ny * cols + nx) as usize;
-                        if self.free[j] {
-                            next.push((j, c as u32));
-                        }
-                    }
-                }
-                next
-            },
-            |&i| {
-                let c = self.centre(i);
-                ((c.0 - goal.0).hypot(c.1 - goal.1) / self.cell * 10.0) as u32
-            },
-            |&i| i == b,
-        )?;
+        let cells = {
+            let mut scratch = self.scratch.borrow_mut();
+            crate::grid_astar::astar(&self.free, self.cols, self.rows, a, b, &mut scratch)?
+        };
         // Keep the corners of the path (where its direction changes) and its last cell, so that
         // the straight walks between kept points stay on walkable cells.
         let mut out: Vec<(f64, f64)> = Vec::new();
