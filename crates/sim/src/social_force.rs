@@ -115,12 +115,35 @@ fn potential(p: &SocialForceParams, r: (f64, f64), vb: (f64, f64)) -> f64 {
     p.v0 * (-b / p.sigma).exp()
 }
 
-/// Repulsive force on a pedestrian at offset `r = x_a - x_b` from one moving with `vb`.
+/// The pedestrian potential V_ab(r) = V0 exp(-b / sigma), for checking [`pedestrian_force`].
+pub fn pedestrian_potential(p: &SocialForceParams, r: (f64, f64), vb: (f64, f64)) -> f64 {
+    potential(p, r, vb)
+}
+
+/// Repulsive force f_ab = -grad V_ab(b(r)) on a pedestrian at offset `r = x_a - x_b` from one
+/// moving with `vb`, in closed form: with d1 = |r|, d2 = |r - s e| and s the step length,
+/// 2b = sqrt((d1 + d2)^2 - s^2) and grad b = (d1 + d2) / (4 b) (r / d1 + (r - s e) / d2).
 pub fn pedestrian_force(p: &SocialForceParams, r: (f64, f64), vb: (f64, f64)) -> (f64, f64) {
-    let h = 1e-3;
-    let dvx = (potential(p, (r.0 + h, r.1), vb) - potential(p, (r.0 - h, r.1), vb)) / (2.0 * h);
-    let dvy = (potential(p, (r.0, r.1 + h), vb) - potential(p, (r.0, r.1 - h), vb)) / (2.0 * h);
-    (-dvx, -dvy)
+    let speed = vb.0.hypot(vb.1);
+    let step = speed * p.step_time;
+    let (ex, ey) = if speed > 1e-9 {
+        (vb.0 / speed, vb.1 / speed)
+    } else {
+        (0.0, 0.0)
+    };
+    let d1 = r.0.hypot(r.1);
+    let q = (r.0 - step * ex, r.1 - step * ey);
+    let d2 = q.0.hypot(q.1);
+    if d1 < 1e-9 || d2 < 1e-9 {
+        return (0.0, 0.0);
+    }
+    let sum = d1 + d2;
+    let b = ((sum * sum - step * step).max(0.0)).sqrt() / 2.0;
+    if b < 1e-9 {
+        return (0.0, 0.0);
+    }
+    let k = p.v0 / p.sigma * (-b / p.sigma).exp() * sum / (4.0 * b);
+    (k * (r.0 / d1 + q.0 / d2), k * (r.1 / d1 + q.1 / d2))
 }
 
 /// A body that pushes people but is not moved by them (the robot): position and velocity.

@@ -4,7 +4,9 @@
 use std::path::Path;
 
 use mllm_search_map::floorplan::Environment;
-use mllm_search_sim::social_force::{Pedestrian, SocialForceParams, pedestrian_force, step};
+use mllm_search_sim::social_force::{
+    Pedestrian, SocialForceParams, pedestrian_force, pedestrian_potential, step,
+};
 use mllm_search_sim::wall_field::WallField;
 
 fn corridor(width: f64) -> WallField {
@@ -132,6 +134,31 @@ fn repulsion_points_away_and_fades_with_distance() {
     let far = pedestrian_force(&p, (2.0, 0.0), (0.0, 0.0));
     assert!(near.0 > 0.0 && near.1.abs() < 1e-6);
     assert!(near.0 > 10.0 * far.0);
+}
+
+#[test]
+fn closed_form_force_is_minus_the_potential_gradient() {
+    let p = SocialForceParams::default();
+    let h = 1e-5;
+    for (r, vb) in [
+        ((0.8, 0.3), (0.0, 0.0)),
+        ((1.2, -0.4), (1.1, 0.2)),
+        ((-0.6, 0.9), (-0.3, 1.2)),
+        ((2.0, 0.1), (-1.3, 0.0)),
+    ] {
+        let f = pedestrian_force(&p, r, vb);
+        let gx = (pedestrian_potential(&p, (r.0 + h, r.1), vb)
+            - pedestrian_potential(&p, (r.0 - h, r.1), vb))
+            / (2.0 * h);
+        let gy = (pedestrian_potential(&p, (r.0, r.1 + h), vb)
+            - pedestrian_potential(&p, (r.0, r.1 - h), vb))
+            / (2.0 * h);
+        assert!(
+            (f.0 + gx).abs() < 1e-5 && (f.1 + gy).abs() < 1e-5,
+            "r {r:?} vb {vb:?}: {f:?} vs {:?}",
+            (-gx, -gy)
+        );
+    }
 }
 
 #[test]
