@@ -6,7 +6,9 @@
 
 pub mod grid_astar;
 pub mod itinerary;
+pub mod metrics;
 pub mod person;
+pub mod robot;
 pub mod social_force;
 pub mod wall_field;
 pub mod world;

@@ -162,7 +162,7 @@ impl World {
 
     /// A walking route: on the floor grid when it connects the two points, else over the
     /// waypoint graph (which the map build makes connected through every door).
-    fn route(&self, from: (f64, f64), to: (f64, f64)) -> (Vec<(f64, f64)>, bool) {
+    pub(crate) fn route(&self, from: (f64, f64), to: (f64, f64)) -> (Vec<(f64, f64)>, bool) {
         match self.nav.route(from, to) {
             Some(r) => (r, true),
             None => (self.graph_route(from, to), false),
