@@ -93,7 +93,7 @@ fn sees_people_ahead_but_not_behind_or_through_walls() {
     robot.world.people[0].body.pos = (p.x + 3.0 * p.theta.cos(), p.y + 3.0 * p.theta.sin());
     let seen = robot.observe();
     assert_eq!(seen.len(), 1, "ahead");
-    assert_eq!(seen[0].appearance.role.is_empty(), false);
+    assert!(!seen[0].appearance.role.is_empty());
     robot.world.people[0].body.pos = (p.x - 3.0 * p.theta.cos(), p.y - 3.0 * p.theta.sin());
     assert!(robot.observe().is_empty(), "behind");
     robot.world.people[0].body.pos = (p.x + 9.0 * p.theta.cos(), p.y + 9.0 * p.theta.sin());
