@@ -202,6 +202,14 @@ pub fn render_waypoint_map(
     graph: &WaypointGraph,
     opts: &RenderOptions,
 ) -> RgbImage {
+    render_with_layout(grid, graph, opts).0
+}
+
+fn render_with_layout(
+    grid: &OccupancyGrid,
+    graph: &WaypointGraph,
+    opts: &RenderOptions,
+) -> (RgbImage, Layout) {
     let bold = FontRef::try_from_slice(dejavu::sans::bold()).expect("embedded DejaVu Sans Bold");
     let cond = FontRef::try_from_slice(dejavu::sans_condensed::bold())
         .expect("embedded DejaVu Sans Condensed Bold");
@@ -375,6 +383,129 @@ pub fn render_waypoint_map(
     let title = truncate_to(&bold, 18.0, &title, lay.image.0 as i32 - 2 * PAD);
     draw_text_mut(&mut img, TEXT, PAD, 4, 18.0, &bold, &title);
     draw_legend(&mut img, &lay, graph, &regular, &bold, radius);
+    (img, lay)
+}
+
+/// What an episode adds to the waypoint map in the style of the paper's Fig. 7.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct EpisodeOverlay {
+    /// Robot positions over time (drawn red).
+    pub robot_path: Vec<(f64, f64)>,
+    /// Target positions over time (drawn green).
+    pub target_path: Vec<(f64, f64)>,
+    /// Regions searched, in order (numbered on the picture).
+    pub visited: Vec<String>,
+    /// Where the target was found, if it was.
+    pub found_at: Option<(f64, f64)>,
+    /// One line under the title (method, outcome).
+    pub caption: String,
+}
+
+const ROBOT_PATH: Rgb<u8> = Rgb([220, 20, 30]);
+const TARGET_PATH: Rgb<u8> = Rgb([20, 150, 40]);
+
+fn thick_polyline(img: &mut RgbImage, lay: &Layout, pts: &[(f64, f64)], color: Rgb<u8>) {
+    for w in pts.windows(2) {
+        let (a, b) = (lay.to_px(w[0].0, w[0].1), lay.to_px(w[1].0, w[1].1));
+        for (ox, oy) in [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)] {
+            draw_line_segment_mut(
+                img,
+                (a.0 + ox - 0.5, a.1 + oy - 0.5),
+                (b.0 + ox - 0.5, b.1 + oy - 0.5),
+                color,
+            );
+        }
+    }
+}
+
+/// Renders an episode: the waypoint map (edges left out), the robot's path in red, the target's
+/// in green, the searched regions numbered in order, and a ring where the target was found.
+pub fn render_episode(
+    grid: &OccupancyGrid,
+    graph: &WaypointGraph,
+    overlay: &EpisodeOverlay,
+    opts: &RenderOptions,
+) -> RgbImage {
+    let base = RenderOptions {
+        edges: false,
+        ..opts.clone()
+    };
+    let (mut img, lay) = render_with_layout(grid, graph, &base);
+    let bold = FontRef::try_from_slice(dejavu::sans::bold()).expect("embedded DejaVu Sans Bold");
+    thick_polyline(&mut img, &lay, &overlay.target_path, TARGET_PATH);
+    thick_polyline(&mut img, &lay, &overlay.robot_path, ROBOT_PATH);
+    if let Some(&(x, y)) = overlay.robot_path.first() {
+        let (px, py) = lay.to_px(x, y);
+        draw_filled_rect_mut(
+            &mut img,
+            Rect::at(px as i32 - 6, py as i32 - 6).of_size(12, 12),
+            ROBOT_PATH,
+        );
+        text_with_halo(
+            &mut img,
+            ROBOT_PATH,
+            px as i32 + 8,
+            py as i32 - 8,
+            14.0,
+            &bold,
+            "start",
+        );
+    }
+    if let Some((x, y)) = overlay.found_at {
+        let (px, py) = lay.to_px(x, y);
+        for r in [10, 11, 12] {
+            draw_hollow_circle_mut(&mut img, (px as i32, py as i32), r, TARGET_PATH);
+        }
+        text_with_halo(
+            &mut img,
+            TARGET_PATH,
+            px as i32 + 14,
+            py as i32 - 8,
+            14.0,
+            &bold,
+            "found",
+        );
+    }
+    for (k, name) in overlay.visited.iter().enumerate() {
+        if let Some(r) = graph
+            .regions
+            .iter()
+            .find(|r| &r.name == name || &r.id == name)
+            && let Some(p) = r
+                .polygons
+                .iter()
+                .max_by(|a, b| a.area().total_cmp(&b.area()))
+        {
+            let bb = p.bbox();
+            let (px, py) = lay.to_px(bb[0], bb[3]);
+            let label = format!("{}", k + 1);
+            draw_filled_circle_mut(
+                &mut img,
+                (px as i32 + 11, py as i32 + 11),
+                10,
+                Rgb([30, 30, 30]),
+            );
+            draw_text_mut(
+                &mut img,
+                WHITE,
+                px as i32 + 6 - 3 * (label.len() as i32 - 1),
+                py as i32 + 3,
+                14.0,
+                &bold,
+                &label,
+            );
+        }
+    }
+    let caption = truncate_to(&bold, 13.0, &overlay.caption, lay.image.0 as i32 - 260);
+    draw_text_mut(
+        &mut img,
+        TEXT,
+        (lay.image.0 as i32 - 8 - text_size(13.0, &bold, &caption).0 as i32).max(PAD),
+        8,
+        13.0,
+        &bold,
+        &caption,
+    );
     img
 }
 

@@ -61,6 +61,8 @@ pub trait Robot {
     fn observe(&mut self) -> Vec<Detection>;
     /// Lets time pass while the robot stands still (reasoning latency).
     fn wait(&mut self, seconds: f64);
+    /// Turns once on the spot, looking; everyone seen (latest sighting per track).
+    fn look_around(&mut self) -> Vec<Detection>;
 }
 
 /// Camera and noise settings.
@@ -106,6 +108,7 @@ pub struct SimRobot {
     /// End of the episode, seconds since midnight.
     pub deadline_s: f64,
     blocked: Vec<bool>,
+    furniture: Vec<bool>,
     width: usize,
     geometry: mllm_search_map::grid::GridGeometry,
     rng: ChaCha8Rng,
@@ -122,7 +125,15 @@ impl SimRobot {
         deadline_s: f64,
         seed: u64,
     ) -> SimRobot {
+        let g = grid.geometry;
+        let mut furniture = vec![false; g.len()];
+        for o in world.doc.objects.iter().filter(|o| o.object.blocks) {
+            o.object
+                .footprint()
+                .for_each_cell(&g, |cx, cy| furniture[g.index(cx, cy)] = true);
+        }
         SimRobot {
+            furniture,
             world,
             pose,
             odometry: 0.0,
@@ -143,6 +154,9 @@ impl SimRobot {
         self.pose.theta = theta;
     }
 
+    /// Line of sight from the camera to a person: no obstacle cell on the way, except furniture
+    /// within a body radius of the person (people lean on beds and desks, whose cells are
+    /// occupied); walls always hide.
     fn visible(&self, x: f64, y: f64) -> bool {
         let (Some(a), Some(b)) = (
             self.geometry.world_to_cell(self.pose.x, self.pose.y),
@@ -150,7 +164,25 @@ impl SimRobot {
         ) else {
             return false;
         };
-        mllm_search_map::bresenham::line_is_clear(&self.blocked, self.width, a, b)
+        let reach = (0.35 / self.geometry.resolution).powi(2);
+        let hides = |cx: i64, cy: i64| {
+            let near_person = ((cx - b.0 as i64).pow(2) + (cy - b.1 as i64).pow(2)) as f64 <= reach;
+            let i = cy as usize * self.width + cx as usize;
+            self.blocked[i] && !(near_person && self.furniture[i])
+        };
+        let mut prev: Option<(i64, i64)> = None;
+        mllm_search_map::bresenham::line(
+            (a.0 as i64, a.1 as i64),
+            (b.0 as i64, b.1 as i64),
+            |cx, cy| {
+                // A diagonal step between two hiding cells that touch at a corner is a slit light
+                // does not pass: the line is blocked there.
+                let squeezed = prev
+                    .is_some_and(|(px, py)| px != cx && py != cy && hides(cx, py) && hides(px, cy));
+                prev = Some((cx, cy));
+                !squeezed && !hides(cx, cy)
+            },
+        )
     }
 
     fn gaussian(&mut self) -> f64 {
@@ -300,6 +332,27 @@ impl Robot for SimRobot {
             });
         }
         out
+    }
+
+    fn look_around(&mut self) -> Vec<Detection> {
+        let mut seen: Vec<Detection> = Vec::new();
+        let steps =
+            (2.0 * std::f64::consts::PI / (self.max_turn * self.world.params.dt)).ceil() as u64;
+        for k in 0..steps {
+            if self.world.time_s >= self.deadline_s {
+                break;
+            }
+            self.step_world(0.0, self.max_turn);
+            if k % 10 == 0 || k + 1 == steps {
+                for d in self.observe() {
+                    match seen.iter_mut().find(|s| s.track == d.track) {
+                        Some(s) => *s = d,
+                        None => seen.push(d),
+                    }
+                }
+            }
+        }
+        seen
     }
 
     fn wait(&mut self, seconds: f64) {

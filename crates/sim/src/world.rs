@@ -22,6 +22,9 @@ pub struct World {
     pub time_s: f64,
     /// Model parameters.
     pub params: SocialForceParams,
+    /// Every person's positions, one every half second, for traces and pictures.
+    pub trails: Vec<Vec<(f64, f64)>>,
+    steps: u64,
     rng: ChaCha8Rng,
     adjacency: Vec<Vec<(usize, u64)>>,
     nav: NavGrid,
@@ -135,12 +138,15 @@ impl World {
         }
         let walls = WallField::new(grid);
         let nav = NavGrid::new(grid, &walls);
+        let trails = people.iter().map(|p| vec![p.body.pos]).collect();
         World {
             walls,
             doc,
             people,
             time_s: start_s,
             params: SocialForceParams::default(),
+            trails,
+            steps: 0,
             rng: ChaCha8Rng::seed_from_u64(seed),
             adjacency,
             nav,
@@ -219,6 +225,12 @@ impl World {
         step(&mut bodies, &obstacles, &self.walls, &self.params);
         for (p, b) in self.people.iter_mut().zip(bodies) {
             p.body = b;
+        }
+        self.steps += 1;
+        if self.steps.is_multiple_of(10) {
+            for (t, p) in self.trails.iter_mut().zip(&self.people) {
+                t.push(p.body.pos);
+            }
         }
     }
 

@@ -118,9 +118,14 @@ fn stops_when_someone_comes_into_view() {
 
 #[test]
 fn walls_hide_people() {
-    let (mut robot, _, grid) = setup((0.0, 0.0));
+    let (mut robot, doc, grid) = setup((0.0, 0.0));
     let p0 = robot.pose();
     let g = grid.geometry;
+    let furniture = |x: f64, y: f64| {
+        doc.objects
+            .iter()
+            .any(|o| o.object.blocks && o.object.footprint().contains(x, y))
+    };
     let occupied = |x: f64, y: f64| {
         g.world_to_cell(x, y)
             .is_none_or(|(cx, cy)| !grid.is_free(cx, cy))
@@ -136,6 +141,32 @@ fn walls_hide_people() {
         else {
             continue;
         };
+        // Keep to pure walls: no furniture anywhere near the line (people leaning on furniture
+        // are meant to be seen).
+        let near_furniture = (0..=40).any(|i| {
+            let d = wall + 0.8 * (i as f64 / 40.0 * 2.0 - 1.0);
+            furniture(p0.x + d * c, p0.y + d * s)
+        }) || doc.objects.iter().any(|o| {
+            o.object.blocks
+                && (o.object.x - (p0.x + wall * c)).hypot(o.object.y - (p0.y + wall * s)) < 1.5
+        });
+        if near_furniture {
+            continue;
+        }
+        // Only a wall face, not the tip of a wall the ray clips: rays 3 degrees either side must
+        // hit it too.
+        let side = |dth: f64| {
+            let (c2, s2) = ((th + dth).cos(), (th + dth).sin());
+            (0..8).any(|i| {
+                occupied(
+                    p0.x + (wall - 0.1 + i as f64 * 0.05) * c2,
+                    p0.y + (wall - 0.1 + i as f64 * 0.05) * s2,
+                )
+            })
+        };
+        if !side(0.05) || !side(-0.05) {
+            continue;
+        }
         let Some(behind) = (1..40)
             .map(|i| wall + 0.3 + i as f64 * 0.05)
             .find(|&d| d < 5.5 && !occupied(p0.x + d * c, p0.y + d * s))
@@ -148,7 +179,6 @@ fn walls_hide_people() {
             robot.observe().is_empty(),
             "seen through the wall at heading {k}"
         );
-        // The same distance with nothing in between is seen (the check can fail).
         tested += 1;
     }
     assert!(tested > 0, "no wall found around the start");
