@@ -4,6 +4,7 @@
 
 #![warn(missing_docs)]
 
+pub mod episode;
 pub mod grid_astar;
 pub mod itinerary;
 pub mod metrics;

@@ -189,6 +189,23 @@ impl World {
         out
     }
 
+    /// Length of the shortest walkable route between two points on the floor grid, metres
+    /// (straight-line distance when they are not connected).
+    pub fn geodesic_m(&self, from: (f64, f64), to: (f64, f64)) -> f64 {
+        match self.nav.route(from, to) {
+            Some(route) => {
+                let mut last = from;
+                let mut len = 0.0;
+                for p in route {
+                    len += (p.0 - last.0).hypot(p.1 - last.1);
+                    last = p;
+                }
+                len
+            }
+            None => (to.0 - from.0).hypot(to.1 - from.1),
+        }
+    }
+
     /// Advances the world by one step of `params.dt` seconds; `robot` pushes people.
     pub fn step(&mut self, robot: Option<Body>) {
         self.time_s += self.params.dt;

@@ -5,7 +5,9 @@ use mllm_search_map::bundle::GraphDocument;
 use mllm_search_map::floorplan::Environment;
 use mllm_search_map::tmg::{TmgParams, build_waypoint_graph};
 use mllm_search_map::wvpg::{EpisodeOverlay, RenderOptions, render_episode};
+use mllm_search_sim::episode::{Episode, EpisodeSpec, LatencyModel};
 use mllm_search_sim::itinerary::{Itinerary, Stay};
+use mllm_search_sim::metrics::aggregate;
 use mllm_search_sim::person::{Appearance, Person};
 use mllm_search_sim::robot::{DriveOutcome, Pose, Robot, SimRobot};
 use mllm_search_sim::world::World;
@@ -50,6 +52,15 @@ fn scripted_episode_picture() {
         600.0 * 60.0 + 900.0,
         2,
     );
+    let mut episode = Episode::new(
+        EpisodeSpec {
+            target: 0,
+            start_s: 600.0 * 60.0,
+            time_limit_s: 900.0,
+            success_distance_m: 3.0,
+        },
+        &robot,
+    );
     let mut visited = Vec::new();
     let mut found = None;
     'search: for region in ["doctors_offices", "patient_ward"] {
@@ -62,6 +73,13 @@ fn scripted_episode_picture() {
                 .clone(),
         );
         let r = doc.regions.iter().find(|r| r.id == region).unwrap();
+        let think = LatencyModel::default().seconds(2000, 300);
+        episode.decide(
+            &mut robot,
+            serde_json::json!({"kind": "region", "region": region, "reasoning_s": think}),
+            1,
+            think,
+        );
         for &id in &r.waypoints {
             let w = &doc.waypoints[id - 1];
             if let DriveOutcome::PersonSeen(d) = robot.drive_to(w.x, w.y, true) {
@@ -75,6 +93,27 @@ fn scripted_episode_picture() {
         }
     }
     let found = found.expect("the nurse is seen on the way to or in the ward");
+    let search_time = robot.time_s() - 600.0 * 60.0;
+    let trace = episode.finish(&robot, Some(found));
+    assert!(trace.result.success, "{:?}", trace.result);
+    assert_eq!(trace.decisions.len(), 2);
+    assert!(
+        trace.result.shortest_path_m > 5.0
+            && trace.result.shortest_path_m <= trace.result.path_length_m + 1e-6,
+        "{:?}",
+        trace.result
+    );
+    assert!((trace.result.search_time_s - search_time).abs() < 1e-9);
+    assert!(
+        trace.result.search_time_s > 2.0 * LatencyModel::default().seconds(2000, 300),
+        "reasoning time counts"
+    );
+    let agg = aggregate(std::slice::from_ref(&trace.result));
+    assert_eq!(agg.sr, 1.0);
+    assert!(agg.spl > 0.0 && agg.spl <= 1.0);
+    let json = serde_json::to_string(&trace).unwrap();
+    let back: mllm_search_sim::episode::EpisodeTrace = serde_json::from_str(&json).unwrap();
+    assert_eq!(back.result, trace.result);
     let overlay = EpisodeOverlay {
         robot_path: robot.trail.clone(),
         target_path: robot.world.trails[0].clone(),
