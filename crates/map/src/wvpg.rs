@@ -393,6 +393,8 @@ pub struct EpisodeOverlay {
     pub robot_path: Vec<(f64, f64)>,
     /// Target positions over time (drawn green).
     pub target_path: Vec<(f64, f64)>,
+    /// Other people's positions over time (drawn thin blue).
+    pub other_paths: Vec<Vec<(f64, f64)>>,
     /// Regions searched, in order (numbered on the picture).
     pub visited: Vec<String>,
     /// Where the target was found, if it was.
@@ -403,6 +405,7 @@ pub struct EpisodeOverlay {
 
 const ROBOT_PATH: Rgb<u8> = Rgb([220, 20, 30]);
 const TARGET_PATH: Rgb<u8> = Rgb([20, 150, 40]);
+const OTHER_PATH: Rgb<u8> = Rgb([60, 90, 200]);
 
 fn thick_polyline(img: &mut RgbImage, lay: &Layout, pts: &[(f64, f64)], color: Rgb<u8>) {
     for w in pts.windows(2) {
@@ -419,7 +422,7 @@ fn thick_polyline(img: &mut RgbImage, lay: &Layout, pts: &[(f64, f64)], color: R
 }
 
 /// Renders an episode: the waypoint map (edges left out), the robot's path in red, the target's
-/// in green, the searched regions numbered in order, and a ring where the target was found.
+/// in green, other people's in thin blue, the searched regions numbered in order, and a ring where the target was found.
 pub fn render_episode(
     grid: &OccupancyGrid,
     graph: &WaypointGraph,
@@ -432,6 +435,16 @@ pub fn render_episode(
     };
     let (mut img, lay) = render_with_layout(grid, graph, &base);
     let bold = FontRef::try_from_slice(dejavu::sans::bold()).expect("embedded DejaVu Sans Bold");
+    for path in &overlay.other_paths {
+        for w in path.windows(2) {
+            draw_line_segment_mut(
+                &mut img,
+                lay.to_px(w[0].0, w[0].1),
+                lay.to_px(w[1].0, w[1].1),
+                OTHER_PATH,
+            );
+        }
+    }
     thick_polyline(&mut img, &lay, &overlay.target_path, TARGET_PATH);
     thick_polyline(&mut img, &lay, &overlay.robot_path, ROBOT_PATH);
     if let Some(&(x, y)) = overlay.robot_path.first() {

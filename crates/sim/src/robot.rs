@@ -63,6 +63,8 @@ pub trait Robot {
     fn wait(&mut self, seconds: f64);
     /// Turns once on the spot, looking; everyone seen (latest sighting per track).
     fn look_around(&mut self) -> Vec<Detection>;
+    /// Marks a track as checked and not the person sought: drives no longer stop for it.
+    fn dismiss(&mut self, track: usize);
 }
 
 /// Camera and noise settings.
@@ -114,6 +116,7 @@ pub struct SimRobot {
     rng: ChaCha8Rng,
     /// Robot positions, one per step, for traces and pictures.
     pub trail: Vec<(f64, f64)>,
+    dismissed: Vec<usize>,
 }
 
 impl SimRobot {
@@ -146,6 +149,7 @@ impl SimRobot {
             geometry: grid.geometry,
             rng: ChaCha8Rng::seed_from_u64(seed),
             trail: vec![(pose.x, pose.y)],
+            dismissed: Vec::new(),
         }
     }
 
@@ -278,7 +282,12 @@ impl Robot for SimRobot {
                 }
             }
             if stop_on_person && steps.is_multiple_of(10) {
-                let seen = self.observe();
+                let dismissed = self.dismissed.clone();
+                let seen: Vec<Detection> = self
+                    .observe()
+                    .into_iter()
+                    .filter(|d| !dismissed.contains(&d.track))
+                    .collect();
                 if !seen.is_empty() {
                     return DriveOutcome::PersonSeen(seen);
                 }
@@ -353,6 +362,12 @@ impl Robot for SimRobot {
             }
         }
         seen
+    }
+
+    fn dismiss(&mut self, track: usize) {
+        if !self.dismissed.contains(&track) {
+            self.dismissed.push(track);
+        }
     }
 
     fn wait(&mut self, seconds: f64) {

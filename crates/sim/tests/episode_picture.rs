@@ -12,8 +12,7 @@ use mllm_search_sim::person::{Appearance, Person};
 use mllm_search_sim::robot::{DriveOutcome, Pose, Robot, SimRobot};
 use mllm_search_sim::world::World;
 
-#[test]
-fn scripted_episode_picture() {
+fn run(seed: u64) -> (mllm_search_sim::episode::EpisodeTrace, image::RgbImage) {
     let env = Environment::builtin("hospital").unwrap();
     let grid = env.rasterise(0.05);
     let graph = build_waypoint_graph(&grid, &env.regions, &TmgParams::default()).unwrap();
@@ -28,7 +27,7 @@ fn scripted_episode_picture() {
         Appearance {
             role: "nurse".into(),
             clothing: "blue scrubs".into(),
-            accessories: vec![],
+            accessories: vec!["glasses".into()],
         },
         Itinerary(vec![Stay {
             region: "patient_ward".into(),
@@ -39,7 +38,46 @@ fn scripted_episode_picture() {
         }]),
         wp("recovery_ward", 3),
     );
-    let world = World::new(&grid, doc.clone(), vec![nurse], 600.0 * 60.0, 1);
+    // Distractors with their own errands, looking alike in part.
+    let mut people = vec![nurse];
+    let errands = [
+        ("main_lobby", "exam_rooms"),
+        ("icu", "staff_lounge"),
+        ("elevator_lobby", "recovery_ward"),
+        ("patient_rooms_west", "doctors_offices"),
+        ("patient_ward", "main_lobby"),
+        ("operating_room", "icu"),
+    ];
+    for (k, (a, b)) in errands.iter().enumerate() {
+        let start = wp(a, k);
+        let it = Itinerary(vec![
+            Stay {
+                region: a.to_string(),
+                from: 600,
+                to: 602 + k as u32,
+                activity: String::new(),
+                near: None,
+            },
+            Stay {
+                region: b.to_string(),
+                from: 602 + k as u32,
+                to: 700,
+                activity: String::new(),
+                near: None,
+            },
+        ]);
+        let look = Appearance {
+            role: if k % 2 == 0 {
+                "nurse".into()
+            } else {
+                "visitor".into()
+            },
+            clothing: "blue scrubs".into(),
+            accessories: vec![],
+        };
+        people.push(Person::new(&format!("distractor {k}"), look, it, start));
+    }
+    let world = World::new(&grid, doc.clone(), people, 600.0 * 60.0, seed);
     let start = wp("main_lobby", 0);
     let mut robot = SimRobot::new(
         world,
@@ -82,17 +120,36 @@ fn scripted_episode_picture() {
         );
         for &id in &r.waypoints {
             let w = &doc.waypoints[id - 1];
+            // Attribute check against the target's description (a nurse in blue scrubs with
+            // glasses): only the real target wears glasses here.
+            let is_target = |d: &mllm_search_sim::robot::Detection| {
+                d.appearance.accessories.iter().any(|a| a == "glasses")
+            };
+            // Stop for people on the way; if it is not her, drive on without stopping.
             if let DriveOutcome::PersonSeen(d) = robot.drive_to(w.x, w.y, true) {
-                found = Some((d[0].x, d[0].y));
-                break 'search;
+                if let Some(t) = d.iter().find(|d| is_target(d)) {
+                    found = Some((t.x, t.y));
+                    break 'search;
+                }
+                robot.drive_to(w.x, w.y, false);
             }
-            if let Some(d) = robot.look_around().first() {
-                found = Some((d.x, d.y));
+            let around = robot.look_around();
+            if let Some(t) = around.iter().find(|d| is_target(d)) {
+                found = Some((t.x, t.y));
                 break 'search;
             }
         }
     }
-    let found = found.expect("the nurse is seen on the way to or in the ward");
+    let found = found.unwrap_or_else(|| {
+        panic!(
+            "the nurse was not found; robot at {:?} t={:.0}, nurse at {:?}",
+            robot.pose(),
+            robot.time_s() - 36000.0,
+            robot.world.people[0].body.pos
+        )
+    });
+    // Approach the verified person, as the search loop does before it reports success.
+    robot.drive_to(found.0, found.1, false);
     let search_time = robot.time_s() - 600.0 * 60.0;
     let trace = episode.finish(&robot, Some(found));
     assert!(trace.result.success, "{:?}", trace.result);
@@ -117,6 +174,7 @@ fn scripted_episode_picture() {
     let overlay = EpisodeOverlay {
         robot_path: robot.trail.clone(),
         target_path: robot.world.trails[0].clone(),
+        other_paths: robot.world.trails[1..].to_vec(),
         visited,
         found_at: Some(found),
         caption: format!(
@@ -134,8 +192,21 @@ fn scripted_episode_picture() {
             ..RenderOptions::default()
         },
     );
+    (trace, img)
+}
+
+#[test]
+fn scripted_episode_picture_and_replay() {
+    let (trace, img) = run(1);
     let out = std::env::temp_dir().join("mllm-search-episode.png");
     img.save(&out).unwrap();
+    // The same seed replays the same episode, bit for bit.
+    let (again, img2) = run(1);
+    assert_eq!(
+        serde_json::to_string(&trace).unwrap(),
+        serde_json::to_string(&again).unwrap()
+    );
+    assert_eq!(img, img2);
     // Red and green paths are on the picture.
     let reds = img.pixels().filter(|p| p.0 == [220, 20, 30]).count();
     let greens = img.pixels().filter(|p| p.0 == [20, 150, 40]).count();
