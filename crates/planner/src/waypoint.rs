@@ -344,7 +344,9 @@ pub fn check_plan(
             .enumerate()
             .skip(1)
         {
-            let prev = path[i];
+            let Some(&prev) = path.get(i) else {
+                return Err(format!("step {} has no next waypoint", i));
+            };
             if s["coordinate"].as_u64().map(|c| c as usize) != Some(prev) {
                 return Err(format!(
                     "step {} starts at {} but the previous step went to {prev}",

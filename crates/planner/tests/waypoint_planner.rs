@@ -200,3 +200,17 @@ fn infeasible_plans_are_re_planned_then_fall_back() {
         good
     );
 }
+
+#[test]
+fn malformed_plans_are_errors_not_panics() {
+    let (_, graph, _) = hospital();
+    let check = check_plan(&graph, 1, 40);
+    for bad in [
+        json!({}),
+        json!({"waypoints": []}),
+        json!({"waypoints": [{"coordinate": 1}, {"coordinate": 2, "next_waypoints": []}]}),
+        json!({"waypoints": "x"}),
+    ] {
+        assert!(check(&bad).is_err(), "{bad}");
+    }
+}
