@@ -5,4 +5,5 @@
 
 pub mod distance;
 pub mod region;
+pub mod search;
 pub mod waypoint;
