@@ -94,6 +94,36 @@ pub fn matches(target: &Appearance, d: &Detection) -> bool {
             || seen.clothing == target.clothing)
 }
 
+/// Checks the people seen; the verified target's position, if among them.
+type Verifier<'a> = dyn Fn(&mut SimRobot, Vec<Detection>) -> Option<(f64, f64)> + 'a;
+
+/// How a watched drive ended.
+enum Leg {
+    /// The target was verified (and approached) here.
+    Found((f64, f64)),
+    /// The episode's time ran out.
+    TimeUp,
+    /// Reached the point (or could not get closer).
+    Done,
+}
+
+/// Drives to a point, stopping for everyone who comes into view to check them; approaches the
+/// target when `check` verifies them.
+fn drive_watching(robot: &mut SimRobot, x: f64, y: f64, check: &Verifier) -> Leg {
+    loop {
+        match robot.drive_to(x, y, true) {
+            DriveOutcome::PersonSeen(seen) => {
+                if let Some(hit) = check(robot, seen) {
+                    robot.drive_to(hit.0, hit.1, false);
+                    return Leg::Found(hit);
+                }
+            }
+            DriveOutcome::TimeUp => return Leg::TimeUp,
+            DriveOutcome::Arrived | DriveOutcome::Blocked => return Leg::Done,
+        }
+    }
+}
+
 fn seconds(answer_latency_ms: f64, prompt: u64, completion: u64, model: &LatencyModel) -> f64 {
     if answer_latency_ms > 1.0 {
         answer_latency_ms / 1000.0
@@ -234,17 +264,10 @@ pub fn run_search(
         // Drive the path, watching; then look around at the destination.
         for &w in path.iter().skip(1) {
             let wp = &inp.doc.waypoints[w - 1];
-            loop {
-                match robot.drive_to(wp.x, wp.y, true) {
-                    DriveOutcome::PersonSeen(seen) => {
-                        if let Some(hit) = check(robot, seen) {
-                            robot.drive_to(hit.0, hit.1, false);
-                            return Ok(Some(hit));
-                        }
-                    }
-                    DriveOutcome::TimeUp => return Ok(None),
-                    DriveOutcome::Arrived | DriveOutcome::Blocked => break,
-                }
+            match drive_watching(robot, wp.x, wp.y, &check) {
+                Leg::Found(hit) => return Ok(Some(hit)),
+                Leg::TimeUp => return Ok(None),
+                Leg::Done => {}
             }
         }
         // Search the region: look around at each of its waypoints, nearest first, watching on
@@ -276,17 +299,10 @@ pub fn run_search(
             };
             at = left.remove(k);
             let wp = &inp.doc.waypoints[at - 1];
-            loop {
-                match robot.drive_to(wp.x, wp.y, true) {
-                    DriveOutcome::PersonSeen(seen) => {
-                        if let Some(hit) = check(robot, seen) {
-                            robot.drive_to(hit.0, hit.1, false);
-                            return Ok(Some(hit));
-                        }
-                    }
-                    DriveOutcome::TimeUp => return Ok(None),
-                    DriveOutcome::Arrived | DriveOutcome::Blocked => break,
-                }
+            match drive_watching(robot, wp.x, wp.y, &check) {
+                Leg::Found(hit) => return Ok(Some(hit)),
+                Leg::TimeUp => return Ok(None),
+                Leg::Done => {}
             }
         }
         history.push(Visit {
