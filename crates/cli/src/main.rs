@@ -37,6 +37,24 @@ enum Command {
     /// Model endpoints: check that one answers region-scoring requests properly.
     #[command(subcommand)]
     Mllm(MllmCommand),
+    /// Check scenario files: every field, region, object and time; exit 1 on the first bad file.
+    Validate {
+        /// Scenario YAML files or folders of them.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
+    /// Print the JSON Schema of a file format.
+    Schema {
+        /// Which format.
+        #[arg(value_enum)]
+        format: SchemaKind,
+    },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum SchemaKind {
+    /// Scenario files (docs/scenarios.md).
+    Scenario,
 }
 
 #[derive(Subcommand)]
@@ -151,6 +169,13 @@ fn run(cli: Cli) -> Result<()> {
         Command::Map(MapCommand::Build(args)) => build(*args),
         Command::Map(MapCommand::Show { dir }) => show(&dir),
         Command::Mllm(MllmCommand::Check(args)) => mllm_cmd::check(*args),
+        Command::Validate { files } => validate(&files),
+        Command::Schema { format } => {
+            match format {
+                SchemaKind::Scenario => print!("{}", mllm_search_eval::scenario::SCENARIO_SCHEMA),
+            }
+            Ok(())
+        }
     }
 }
 
@@ -333,4 +358,65 @@ fn print_summary(dir: &Path, doc: &mllm_search_map::bundle::GraphDocument) {
         "wrote {}/waypoint_map.png, graph.json, map.yaml, map.pgm",
         dir.display()
     );
+}
+
+/// Scenario files named directly or found (*.yaml, *.yml) in the folders given, sorted.
+pub(crate) fn scenario_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
+    let mut out = Vec::new();
+    for p in paths {
+        if p.is_dir() {
+            let mut found: Vec<PathBuf> = std::fs::read_dir(p)
+                .with_context(|| format!("reading folder {}", p.display()))?
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|f| f.extension().is_some_and(|x| x == "yaml" || x == "yml"))
+                .collect();
+            found.sort();
+            if found.is_empty() {
+                bail!("{} holds no scenario files (*.yaml)", p.display());
+            }
+            out.extend(found);
+        } else {
+            out.push(p.clone());
+        }
+    }
+    Ok(out)
+}
+
+fn validate(paths: &[PathBuf]) -> Result<()> {
+    let files = scenario_files(paths)?;
+    let mut bad = 0;
+    let mut ids: std::collections::HashMap<String, PathBuf> = Default::default();
+    for f in &files {
+        match mllm_search_eval::scenario::load_scenario(f) {
+            Ok(s) => {
+                if let Some(prev) = ids.insert(s.scenario.id.clone(), f.clone()) {
+                    bad += 1;
+                    eprintln!(
+                        "{}: field `id`: {:?} is already the id of {}; ids must be unique",
+                        f.display(),
+                        s.scenario.id,
+                        prev.display()
+                    );
+                } else {
+                    println!(
+                        "ok  {}  ({}, {}, target in {} at {})",
+                        f.display(),
+                        s.env.name,
+                        s.scenario.schedule_type.key(),
+                        s.target_region_at_start().unwrap_or("?"),
+                        s.scenario.start_time
+                    );
+                }
+            }
+            Err(e) => {
+                bad += 1;
+                eprintln!("{e}");
+            }
+        }
+    }
+    if bad > 0 {
+        bail!("{bad} of {} scenario file(s) are invalid", files.len());
+    }
+    println!("{} scenario file(s) valid", files.len());
+    Ok(())
 }
