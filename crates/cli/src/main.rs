@@ -1,7 +1,9 @@
 //! `mllm-search`: the command-line front end. Thin by design: parsing, messages and exit codes
 //! live here, everything else in the library crates.
 
+mod bench_cmd;
 mod mllm_cmd;
+mod search_cmd;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -37,6 +39,12 @@ enum Command {
     /// Model endpoints: check that one answers region-scoring requests properly.
     #[command(subcommand)]
     Mllm(MllmCommand),
+    /// Run one search episode of a scenario with a method; writes trace, picture, transcript.
+    Search(Box<search_cmd::SearchArgs>),
+    /// Table I: methods x scenarios x seeds in parallel, resumable; table, plots, pictures.
+    Bench(Box<bench_cmd::BenchArgs>),
+    /// List the methods (`--method` names) with one line each.
+    Methods,
     /// Check scenario files: every field, region, object and time; exit 1 on the first bad file.
     Validate {
         /// Scenario YAML files or folders of them.
@@ -169,6 +177,9 @@ fn run(cli: Cli) -> Result<()> {
         Command::Map(MapCommand::Build(args)) => build(*args),
         Command::Map(MapCommand::Show { dir }) => show(&dir),
         Command::Mllm(MllmCommand::Check(args)) => mllm_cmd::check(*args),
+        Command::Search(args) => search_cmd::search(*args),
+        Command::Methods => search_cmd::methods(),
+        Command::Bench(args) => bench_cmd::bench(*args),
         Command::Validate { files } => validate(&files),
         Command::Schema { format } => {
             match format {

@@ -12,6 +12,7 @@
 pub mod ask;
 pub mod backend;
 pub mod error;
+pub mod evidence;
 pub mod extract;
 pub mod meter;
 pub mod offline;

@@ -24,9 +24,17 @@ use serde_json::{Value, json};
 
 use crate::backend::Mllm;
 use crate::error::MllmError;
+pub use crate::evidence::minutes;
+use crate::evidence::{region_evidence, times};
 use crate::rag::{Index, RagConfig, tokens};
 use crate::request::{MllmRequest, MllmResponse, Usage};
-use crate::task::{PathTask, REGION_SCORES, RegionScoringTask, WAYPOINT_PATH};
+use crate::task::{
+    Attributes, PathTask, ProbabilityTask, REGION_PROBABILITIES, REGION_SCORES, RegionScoringTask,
+    SINGLE_STAGE, SingleStageTask, VERIFY_PERSON, VerifyTask, WAYPOINT_PATH,
+};
+
+/// Minutes after which a searched region's recency score is back to full.
+pub const RECENCY_MIN: f64 = 30.0;
 
 /// Name in every result.
 pub const OFFLINE_NAME: &str = "offline-reasoner/1";
@@ -34,88 +42,6 @@ pub const OFFLINE_NAME: &str = "offline-reasoner/1";
 /// The deterministic rule-based stand-in for an MLLM.
 #[derive(Clone, Debug, Default)]
 pub struct OfflineReasoner;
-
-/// Minutes since midnight of "HH:MM".
-pub fn minutes(t: &str) -> Option<u32> {
-    let (h, m) = t.trim().split_once(':')?;
-    let (h, m) = (
-        h.trim().parse::<u32>().ok()?,
-        m.get(..2).unwrap_or(m).trim().parse::<u32>().ok()?,
-    );
-    (h < 24 && m < 60).then_some(h * 60 + m)
-}
-
-/// Time windows "HH:MM-HH:MM" (or "HH:MM to HH:MM") in a text, as minutes.
-fn windows(text: &str) -> Vec<(u32, u32)> {
-    let t = text.replace(" to ", "-").replace('\u{2013}', "-");
-    let b = t.as_bytes();
-    // Matches on ASCII bytes only, so every slice below falls on character boundaries.
-    let clock = |k: usize| {
-        k + 5 <= b.len()
-            && b[k].is_ascii_digit()
-            && b[k + 1].is_ascii_digit()
-            && b[k + 2] == b':'
-            && b[k + 3].is_ascii_digit()
-            && b[k + 4].is_ascii_digit()
-    };
-    let mut out = Vec::new();
-    let mut i = 0;
-    while i + 11 <= b.len() {
-        if clock(i)
-            && b[i + 5] == b'-'
-            && clock(i + 6)
-            && let (Some(a), Some(c)) = (minutes(&t[i..i + 5]), minutes(&t[i + 6..i + 11]))
-        {
-            out.push((a, c));
-            i += 11;
-            continue;
-        }
-        i += 1;
-    }
-    out
-}
-
-fn mentions(text: &str, name: &str) -> bool {
-    let t = text.to_lowercase();
-    let n = name.to_lowercase();
-    if t.contains(&n) {
-        return true;
-    }
-    // "Patient Ward (West)" is mentioned by "west patient ward": all of its words appear.
-    let words: Vec<String> = tokens(&n);
-    !words.is_empty() && words.iter().all(|w| tokens(&t).contains(w))
-}
-
-/// Name tokens of the person sought: capitalised words of the query that are not titles,
-/// imperatives or region words ("Find Dr. Maya Rivera" gives maya, rivera).
-fn person_names(query: &str, regions: &[crate::task::RegionFacts]) -> Vec<String> {
-    const NOT_NAMES: [&str; 14] = [
-        "find", "tell", "please", "locate", "search", "look", "bring", "ask", "dr", "mr", "mrs",
-        "ms", "prof", "nurse",
-    ];
-    let region_words: Vec<String> = regions.iter().flat_map(|r| tokens(&r.name)).collect();
-    let mut out: Vec<String> = query
-        .split(|c: char| !c.is_alphanumeric())
-        .filter(|w| {
-            w.chars().next().is_some_and(char::is_uppercase)
-                && w.chars().skip(1).any(char::is_lowercase)
-        })
-        .map(str::to_lowercase)
-        .filter(|w| !NOT_NAMES.contains(&w.as_str()) && !region_words.contains(w) && w.len() > 1)
-        .collect();
-    out.dedup();
-    out
-}
-
-const NEGATIVE: [&str; 7] = [
-    "closed",
-    "cancelled",
-    "canceled",
-    "renovation",
-    "out of service",
-    "not in",
-    "empty",
-];
 
 /// Scores every region of a task, with a reason per region.
 pub fn score_regions(task: &RegionScoringTask) -> Value {
@@ -157,43 +83,11 @@ pub fn score_regions(task: &RegionScoringTask) -> Value {
         .map(|r| r.distance_m)
         .fold(f64::INFINITY, f64::min);
     let mut out = serde_json::Map::new();
-    let names = person_names(&task.query, &task.regions);
-    // A line is about the person if it names them (or if the query names nobody).
-    let about = |t: &str| names.is_empty() || tokens(t).iter().any(|w| names.contains(w));
+    let mut direct: Vec<(f64, String, String)> = Vec::new();
+    let region_names: Vec<String> = task.regions.iter().map(|r| r.name.clone()).collect();
+    let evidence = region_evidence(&task.query, &task.context, &region_names, now);
     for (i, r) in task.regions.iter().enumerate() {
-        let mut likelihood: Option<(f64, String)> = None;
-        for t in &texts {
-            if !mentions(t, &r.name) {
-                continue;
-            }
-            let lower = t.to_lowercase();
-            let negative = NEGATIVE.iter().any(|n| lower.contains(n));
-            if !negative && !about(t) {
-                continue;
-            }
-            let (score, why) = if negative {
-                (0.0, format!("the database rules it out: \"{t}\""))
-            } else {
-                match (now, windows(t).as_slice()) {
-                    (Some(n), ws) if ws.iter().any(|&(a, b)| a <= n && n < b) => (
-                        10.0,
-                        format!("\"{t}\" places the person here now ({})", task.time),
-                    ),
-                    (_, ws) if !ws.is_empty() => {
-                        (3.0, format!("\"{t}\" names it, but not for {}", task.time))
-                    }
-                    _ => (6.0, format!("\"{t}\" names it without a time")),
-                }
-            };
-            // A rule-out wins over a mention; otherwise the strongest mention counts.
-            let replace = match &likelihood {
-                None => true,
-                Some((s, _)) => (score == 0.0) || (*s != 0.0 && score > *s),
-            };
-            if replace {
-                likelihood = Some((score, why));
-            }
-        }
+        let likelihood = evidence[i].as_ref().map(|e| (e.score, e.why.clone()));
         let (l, why_l) = likelihood.unwrap_or_else(|| {
             let s = if max_sem > 0.0 { 3.0 * sem_score(i) / max_sem } else { 0.0 };
             (s, format!("no database line names it; similarity of query and context to its name, description and objects gives {s:.1}"))
@@ -203,23 +97,53 @@ pub fn score_regions(task: &RegionScoringTask) -> Value {
         } else {
             5.0
         };
-        let last = task.history.iter().rev().position(|v| v.region == r.name);
-        let (rc, why_r) = match last {
-            None => (5.0, "not searched yet".to_string()),
-            Some(k) => (
-                5.0 * (1.0 - 1.0 / (k as f64 + 1.0)),
-                format!("searched {} visit(s) ago", k + 1),
-            ),
+        let last = task
+            .history
+            .iter()
+            .rev()
+            .find(|v| v.region == r.name)
+            .and_then(|v| minutes(&v.time));
+        let (rc, why_r) = match (last, now) {
+            (Some(t), Some(n)) => {
+                let ago = n.saturating_sub(t) as f64;
+                (
+                    10.0 * (ago / RECENCY_MIN).min(1.0),
+                    format!("searched {ago:.0} min ago"),
+                )
+            }
+            _ => (10.0_f64, "not searched yet".to_string()),
         };
-        out.insert(
-            r.name.clone(),
-            json!({
-                "likelihood": l.round() as u32,
-                "proximity": p.round() as u32,
-                "recency": rc.round() as u32,
-                "reason": format!("Likelihood: {why_l}. Proximity: {:.0} m away. Recency: {why_r}.", r.distance_m),
-            }),
-        );
+        let want = |k: &str| task.scores.iter().any(|s| s == k);
+        let mut entry = serde_json::Map::new();
+        let mut reason = Vec::new();
+        if want("likelihood") {
+            entry.insert("likelihood".into(), json!(l.round() as u32));
+            reason.push(format!("Likelihood: {why_l}."));
+        }
+        if want("proximity") {
+            entry.insert("proximity".into(), json!(p.round() as u32));
+            reason.push(format!("Proximity: {:.0} m away.", r.distance_m));
+        }
+        if want("recency") {
+            entry.insert("recency".into(), json!(rc.round() as u32));
+            reason.push(format!("Recency: {why_r}."));
+        }
+        entry.insert("reason".into(), json!(reason.join(" ")));
+        direct.push((l.round(), r.name.clone(), why_l));
+        out.insert(r.name.clone(), Value::Object(entry));
+    }
+    if task.direct {
+        // Without scores the choice is the most likely region as the text suggests it, with no
+        // weighing of distance or of what was searched already.
+        let best = direct
+            .iter()
+            .enumerate()
+            .max_by(|a, b| a.1.0.total_cmp(&b.1.0).then(b.0.cmp(&a.0)))
+            .map(|(_, d)| d.clone());
+        return match best {
+            Some((_, name, why)) => json!({"region": name, "reason": why}),
+            None => json!({"region": "", "reason": "no regions"}),
+        };
     }
     json!({ "regions": out })
 }
@@ -240,7 +164,9 @@ pub fn rank_paths(task: &PathTask) -> Value {
             .map(|o| o.objects.clone())
             .unwrap_or_default()
     };
-    let relevant = |label: &str| tokens(label).iter().any(|t| words.contains(t));
+    // Without the spatial chain of thought the objects along a path go unconsidered and the
+    // ranking is by length alone.
+    let relevant = |label: &str| task.scot && tokens(label).iter().any(|t| words.contains(t));
     let shortest = task
         .paths
         .iter()
@@ -290,10 +216,151 @@ pub fn rank_paths(task: &PathTask) -> Value {
             })
         })
         .collect();
+    let ranking: Vec<Value> = ranking
+        .iter()
+        .map(|(n, s, why)| json!({"path_num": n, "score": s.round() as u32, "reason": why}))
+        .collect();
+    if task.scot {
+        json!({"ranking": ranking, "waypoints": steps})
+    } else {
+        json!({"ranking": ranking, "path": path})
+    }
+}
+
+/// The single-stage plan: the region scores of [`score_regions`], the argmax of their sum, and
+/// the path to it ranked by [`rank_paths`], in one answer.
+pub fn plan_single_stage(task: &SingleStageTask) -> Value {
+    let scores = score_regions(&task.regions);
+    let sum = |name: &str| {
+        let e = &scores["regions"][name];
+        ["likelihood", "proximity", "recency"]
+            .iter()
+            .map(|k| e[*k].as_f64().unwrap_or(0.0))
+            .sum::<f64>()
+    };
+    let best = task
+        .regions
+        .regions
+        .iter()
+        .enumerate()
+        .max_by(|a, b| {
+            sum(&a.1.name)
+                .total_cmp(&sum(&b.1.name))
+                .then(b.0.cmp(&a.0))
+        })
+        .map(|(_, r)| r.name.clone())
+        .unwrap_or_default();
+    let paths = task
+        .routes
+        .iter()
+        .find(|r| r.region == best)
+        .map(|r| r.paths.clone())
+        .unwrap_or_default();
+    let r = &task.regions;
+    let plan = rank_paths(&PathTask {
+        time: r.time.clone(),
+        query: r.query.clone(),
+        context: r.context.clone(),
+        current_waypoint: r.current_waypoint,
+        destination: paths
+            .first()
+            .and_then(|p| p.waypoints.last().copied())
+            .unwrap_or(r.current_waypoint),
+        region: best.clone(),
+        paths,
+        waypoint_objects: task.waypoint_objects.clone(),
+        scot: true,
+    });
+    json!({"regions": scores["regions"], "region": best, "ranking": plan["ranking"], "waypoints": plan["waypoints"]})
+}
+
+/// The baselines' user model from the person's schedule alone (historical data, no reading of
+/// events or context, as section V-F describes the MDP and HMM planners): each region's weight
+/// is its evidence score from the schedule lines (10 now, 6 untimed, 3 other time) with 1 for
+/// regions the schedule does not name, normalised; uniform without a schedule. `stay` is 0.9
+/// while a schedule window holding the current time also holds the later time, else 0.5.
+pub fn location_probabilities(task: &ProbabilityTask) -> Value {
+    let schedule: Vec<String> = task
+        .context
+        .iter()
+        .filter(|l| l.to_lowercase().contains("'s schedule:"))
+        .cloned()
+        .collect();
+    let pdf = |time: &str| -> serde_json::Map<String, Value> {
+        let ev = region_evidence("", &schedule, &task.regions, minutes(time));
+        let w: Vec<f64> = ev
+            .iter()
+            .map(|e| e.as_ref().map_or(1.0, |e| e.score.max(0.0)))
+            .collect();
+        let total: f64 = w.iter().sum();
+        let n = task.regions.len().max(1) as f64;
+        task.regions
+            .iter()
+            .zip(&w)
+            .map(|(r, &x)| {
+                let p = if total > 0.0 { x / total } else { 1.0 / n };
+                (r.clone(), json!((p * 1000.0).round() / 1000.0))
+            })
+            .collect()
+    };
+    let (now, later) = (minutes(&task.time), minutes(&task.later_time));
+    let held = schedule.iter().any(|t| {
+        times(t).0.iter().any(|&(a, b)| {
+            now.is_some_and(|n| a <= n && n < b) && later.is_some_and(|l| a <= l && l < b)
+        })
+    });
     json!({
-        "ranking": ranking.iter().map(|(n, s, why)| json!({"path_num": n, "score": s.round() as u32, "reason": why})).collect::<Vec<_>>(),
-        "waypoints": steps,
+        "now": pdf(&task.time),
+        "later": pdf(&task.later_time),
+        "stay": if held { 0.9 } else { 0.5 },
+        "reason": "schedule and database entries naming the person; uniform over regions nothing names",
     })
+}
+
+/// Verification by attributes: every attribute the camera recognised agrees with the
+/// description and at least two agree (role, clothing, or an accessory); an accessory the
+/// description has must be seen unless the clothing matched. Unrecognised attributes are no
+/// evidence either way.
+pub fn verify_attributes(task: &VerifyTask) -> Value {
+    let (want, seen): (&Attributes, &Attributes) = (&task.description, &task.observed);
+    let same = |a: &str, b: &str| a.trim().eq_ignore_ascii_case(b.trim());
+    let mut agree = 0;
+    let mut why = Vec::new();
+    if !seen.role.is_empty() && seen.role != "person" {
+        if !same(&seen.role, &want.role) {
+            return json!({"match": false, "reason": format!("a {} is not the {} described", seen.role, want.role)});
+        }
+        agree += 1;
+        why.push(format!("role {}", seen.role));
+    }
+    if !seen.clothing.is_empty() {
+        if !same(&seen.clothing, &want.clothing) {
+            return json!({"match": false, "reason": format!("wears {}, not {}", seen.clothing, want.clothing)});
+        }
+        agree += 1;
+        why.push(seen.clothing.clone());
+    }
+    for a in &seen.accessories {
+        if !want.accessories.iter().any(|w| same(w, a)) {
+            return json!({"match": false, "reason": format!("has {a}, which the description does not mention")});
+        }
+        agree += 1;
+        why.push(a.clone());
+    }
+    let ok = agree >= 2
+        && (want.accessories.is_empty()
+            || !seen.accessories.is_empty()
+            || same(&seen.clothing, &want.clothing));
+    json!({
+        "match": ok,
+        "reason": if ok { format!("agrees on {}", why.join(", ")) } else { format!("too little seen to be sure ({})", if why.is_empty() { "nothing".to_string() } else { why.join(", ") }) },
+    })
+}
+
+/// Token estimate for offline answers (about four characters per token), so that reports and
+/// the latency model see the size of each decision even without a tokenizer.
+pub fn estimate_tokens(text: &str) -> u64 {
+    (text.chars().count() as u64).div_ceil(4)
 }
 
 impl Mllm for OfflineReasoner {
@@ -323,15 +390,44 @@ impl Mllm for OfflineReasoner {
                 })?;
                 rank_paths(&t)
             }
+            SINGLE_STAGE => {
+                let t: SingleStageTask = serde_json::from_value(task.clone()).map_err(|e| {
+                    MllmError::Config(format!("single-stage task is malformed: {e}"))
+                })?;
+                plan_single_stage(&t)
+            }
+            REGION_PROBABILITIES => {
+                let t: ProbabilityTask = serde_json::from_value(task.clone()).map_err(|e| {
+                    MllmError::Config(format!("probability task is malformed: {e}"))
+                })?;
+                location_probabilities(&t)
+            }
+            VERIFY_PERSON => {
+                let t: VerifyTask = serde_json::from_value(task.clone()).map_err(|e| {
+                    MllmError::Config(format!("verification task is malformed: {e}"))
+                })?;
+                verify_attributes(&t)
+            }
             other => {
                 return Err(MllmError::Config(format!(
                     "the offline reasoner does not answer {other:?} requests"
                 )));
             }
         };
+        let text = answer.to_string();
+        let prompt = estimate_tokens(&request.system)
+            + estimate_tokens(&request.user)
+            + request
+                .followups
+                .iter()
+                .map(|f| estimate_tokens(&f.assistant) + estimate_tokens(&f.user))
+                .sum::<u64>();
         Ok(MllmResponse {
-            text: answer.to_string(),
-            usage: Usage::default(),
+            usage: Usage {
+                prompt_tokens: prompt,
+                completion_tokens: estimate_tokens(&text),
+            },
+            text,
             latency_ms: t0.elapsed().as_secs_f64() * 1e3,
             model: OFFLINE_NAME.into(),
         })
@@ -373,6 +469,8 @@ mod tests {
                 region: "Patient Ward".into(),
                 time: "10:20".into(),
             }],
+            scores: crate::task::all_scores(),
+            direct: false,
         }
     }
 
@@ -388,8 +486,110 @@ mod tests {
         assert_eq!(by_name(&v, "Staff Lounge")["likelihood"], 0);
         assert_eq!(by_name(&v, "Main Lobby")["proximity"], 5);
         assert_eq!(by_name(&v, "Operating Room")["proximity"], 0);
-        assert_eq!(by_name(&v, "Patient Ward")["recency"], 0);
-        assert_eq!(by_name(&v, "Main Lobby")["recency"], 5);
+        // Searched ten minutes ago: a third of the way back to full.
+        assert_eq!(by_name(&v, "Patient Ward")["recency"], 3);
+        assert_eq!(by_name(&v, "Main Lobby")["recency"], 10);
+    }
+
+    #[test]
+    fn ablations_leave_scores_out_or_name_a_region() {
+        let mut t = task();
+        t.scores = vec!["proximity".into(), "recency".into()];
+        let v = score_regions(&t);
+        assert!(by_name(&v, "Main Lobby").get("likelihood").is_none());
+        assert_eq!(by_name(&v, "Main Lobby")["proximity"], 5);
+        t.direct = true;
+        let v = score_regions(&t);
+        assert_eq!(v["region"], "Operating Room", "{v}");
+    }
+
+    #[test]
+    fn without_scot_paths_rank_by_length_and_come_as_a_list() {
+        use crate::task::{CandidatePath, WaypointObjects};
+        let mut t = PathTask {
+            time: "10:30".into(),
+            query: "Find the nurse at the bed.".into(),
+            context: vec![],
+            current_waypoint: 1,
+            destination: 4,
+            region: "Ward".into(),
+            paths: vec![
+                CandidatePath {
+                    path_num: 1,
+                    waypoints: vec![1, 2, 4],
+                    length_m: 10.0,
+                },
+                CandidatePath {
+                    path_num: 2,
+                    waypoints: vec![1, 3, 4],
+                    length_m: 11.0,
+                },
+            ],
+            waypoint_objects: vec![WaypointObjects {
+                waypoint: 3,
+                objects: vec!["bed".into()],
+            }],
+            scot: true,
+        };
+        assert_eq!(
+            rank_paths(&t)["waypoints"][0]["next_waypoints"][0]["waypoint"],
+            3
+        );
+        t.scot = false;
+        assert_eq!(rank_paths(&t)["path"], json!([1, 2, 4]));
+    }
+
+    #[test]
+    fn baselines_read_only_the_schedule() {
+        let t = ProbabilityTask {
+            time: "10:30".into(),
+            later_time: "10:45".into(),
+            query: "Find Dr. Rivera.".into(),
+            context: vec![
+                "Dr. Rivera's schedule: 10:00-12:00 surgery in the Operating Room".into(),
+                "10:05 code blue in the Main Lobby; Dr. Rivera responded.".into(),
+            ],
+            regions: vec![
+                "Main Lobby".into(),
+                "Operating Room".into(),
+                "Patient Ward".into(),
+            ],
+        };
+        let v = location_probabilities(&t);
+        assert!(v["now"]["Operating Room"].as_f64().unwrap() > 0.8, "{v}");
+        assert_eq!(v["stay"], 0.9);
+        let none = ProbabilityTask {
+            context: vec![],
+            ..t
+        };
+        let v = location_probabilities(&none);
+        assert!(
+            (v["now"]["Main Lobby"].as_f64().unwrap() - 0.333).abs() < 1e-9,
+            "{v}"
+        );
+    }
+
+    #[test]
+    fn verification_needs_agreement_and_no_contradiction() {
+        let who = |role: &str, clothing: &str, acc: &[&str]| Attributes {
+            role: role.into(),
+            clothing: clothing.into(),
+            accessories: acc.iter().map(|s| s.to_string()).collect(),
+        };
+        let want = who("nurse", "blue scrubs", &["glasses"]);
+        let check = |seen: Attributes| {
+            verify_attributes(&VerifyTask {
+                query: String::new(),
+                description: want.clone(),
+                observed: seen,
+            })["match"]
+                == json!(true)
+        };
+        assert!(check(who("nurse", "blue scrubs", &["glasses"])));
+        assert!(check(who("nurse", "blue scrubs", &[])));
+        assert!(!check(who("nurse", "blue scrubs", &["lanyard"])));
+        assert!(!check(who("doctor", "blue scrubs", &["glasses"])));
+        assert!(!check(who("person", "", &["glasses"])));
     }
 
     #[test]
@@ -413,8 +613,9 @@ mod tests {
             .push("Room booking: Main Lobby reserved 10:00-11:00 for Dr. Okafor.".into());
         let v = score_regions(&t);
         assert!(by_name(&v, "Main Lobby")["likelihood"].as_f64().unwrap() <= 3.0);
+        let names: Vec<String> = t.regions.iter().map(|r| r.name.clone()).collect();
         assert_eq!(
-            person_names(&t.query, &t.regions),
+            crate::evidence::person_names(&t.query, &names),
             vec!["rivera".to_string()]
         );
     }
@@ -422,10 +623,10 @@ mod tests {
     #[test]
     fn time_windows_parse() {
         assert_eq!(
-            windows("08:00-10:00 and 13:30 to 14:00"),
+            times("08:00-10:00 and 13:30 to 14:00").0,
             vec![(480, 600), (810, 840)]
         );
         assert_eq!(minutes("25:00"), None);
-        assert_eq!(windows("café: 07:15-07:45 é"), vec![(435, 465)]);
+        assert_eq!(times("café: 07:15-07:45 é").0, vec![(435, 465)]);
     }
 }

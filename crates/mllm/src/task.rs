@@ -44,6 +44,17 @@ pub struct RegionScoringTask {
     pub regions: Vec<RegionFacts>,
     /// Search history, oldest first.
     pub history: Vec<Visit>,
+    /// Which scores to give (`likelihood`, `proximity`, `recency`); the ablations leave some out.
+    #[serde(default = "all_scores")]
+    pub scores: Vec<String>,
+    /// Name the region to search directly, without scores (the `no-scores` ablation).
+    #[serde(default)]
+    pub direct: bool,
+}
+
+/// The three scores of eq. 6.
+pub fn all_scores() -> Vec<String> {
+    vec!["likelihood".into(), "proximity".into(), "recency".into()]
 }
 
 /// Purpose string of waypoint-path requests (Fig. 4).
@@ -88,4 +99,79 @@ pub struct PathTask {
     pub paths: Vec<CandidatePath>,
     /// O_w for the waypoints on the candidate paths.
     pub waypoint_objects: Vec<WaypointObjects>,
+    /// Whether the prompt asks for the spatial chain of thought (the `no-scot` ablation does not).
+    #[serde(default = "yes")]
+    pub scot: bool,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// Purpose string of single-stage requests (the `single-stage` ablation: region and path in one
+/// call).
+pub const SINGLE_STAGE: &str = "single_stage";
+
+/// A region with the path the robot would take to it, for the single-stage planner.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RegionRoute {
+    /// Region label.
+    pub region: String,
+    /// Candidate paths from the robot's waypoint to the region's nearest waypoint.
+    pub paths: Vec<CandidatePath>,
+}
+
+/// Inputs of the single-stage planner: the region-scoring facts plus every region's candidate
+/// paths and O_w along them.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SingleStageTask {
+    /// The region-scoring part.
+    pub regions: RegionScoringTask,
+    /// Candidate paths per region.
+    pub routes: Vec<RegionRoute>,
+    /// O_w for the waypoints on those paths.
+    pub waypoint_objects: Vec<WaypointObjects>,
+}
+
+/// Purpose string of location-probability requests (the MDP and HMM baselines' user model).
+pub const REGION_PROBABILITIES: &str = "region_probabilities";
+
+/// Inputs of the baselines' user model: where the person is likely now and a little later.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ProbabilityTask {
+    /// Current time, "HH:MM".
+    pub time: String,
+    /// The time the "later" distribution is for, "HH:MM".
+    pub later_time: String,
+    /// Search query q_s.
+    pub query: String,
+    /// Retrieved context Q'_db.
+    pub context: Vec<String>,
+    /// Region labels.
+    pub regions: Vec<String>,
+}
+
+/// Purpose string of target-verification requests.
+pub const VERIFY_PERSON: &str = "verify_person";
+
+/// Attributes of a person, as described or as observed.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Attributes {
+    /// Role ("doctor"); empty or "person" when not recognised.
+    pub role: String,
+    /// Clothing; empty when not recognised.
+    pub clothing: String,
+    /// Accessories recognised.
+    pub accessories: Vec<String>,
+}
+
+/// Inputs of verification: does the person seen fit the description q_a?
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct VerifyTask {
+    /// Search query q_s.
+    pub query: String,
+    /// The description q_a, as attributes.
+    pub description: Attributes,
+    /// What the camera recognised.
+    pub observed: Attributes,
 }

@@ -3,7 +3,12 @@
 
 #![warn(missing_docs)]
 
+pub mod baselines;
 pub mod distance;
+pub mod method;
+pub mod probabilities;
 pub mod region;
 pub mod search;
+pub mod single_stage;
+pub mod verify;
 pub mod waypoint;

@@ -15,6 +15,65 @@ use crate::distance::distances_from;
 /// The Fig. 3 text prompt, with `{placeholders}`.
 pub const REGION_PROMPT: &str = include_str!("../../../prompts/region_planner.txt");
 
+/// The ending of the prompt for the `no-scores` ablation, which asks for a region directly.
+pub const REGION_DIRECT_PROMPT: &str = include_str!("../../../prompts/region_planner_direct.txt");
+
+/// Which of eq. 6's scores the planner asks for: all three for MLLM-Search, fewer for the score
+/// ablations, none (`direct`: name the region outright) for the `no-scores` ablation.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct RegionVariant {
+    /// Scores asked for, among `likelihood`, `proximity`, `recency`.
+    pub scores: Vec<String>,
+    /// Ask for the region itself instead of scores.
+    pub direct: bool,
+}
+
+impl RegionVariant {
+    /// The paper's planner: all three scores, argmax of the sum.
+    pub fn full() -> RegionVariant {
+        RegionVariant {
+            scores: mllm_search_mllm::task::all_scores(),
+            direct: false,
+        }
+    }
+
+    /// Every score but `left_out`.
+    pub fn without(left_out: &str) -> RegionVariant {
+        let mut v = RegionVariant::full();
+        v.scores.retain(|s| s != left_out);
+        v
+    }
+
+    /// No scores at all: the model names the region.
+    pub fn direct() -> RegionVariant {
+        RegionVariant {
+            scores: Vec::new(),
+            direct: true,
+        }
+    }
+
+    fn wants(&self, score: &str) -> bool {
+        self.scores.iter().any(|s| s == score)
+    }
+
+    /// The JSON format line of the prompt.
+    fn answer_format(&self) -> String {
+        if self.direct {
+            return r#"{"region": "<region_name>", "reason": "<step_by_step_explanation>"}"#.into();
+        }
+        let fields: Vec<String> = self
+            .scores
+            .iter()
+            .map(|s| format!(r#""{s}": <score>"#))
+            .chain([r#""reason": "<step_by_step_explanation>""#.to_string()])
+            .collect();
+        format!(
+            r#"{{"regions": {{"<region_name>": {{{}}}, ...}}}}"#,
+            fields.join(", ")
+        )
+    }
+}
+
 /// System prompt of the region planner.
 pub const REGION_SYSTEM: &str = "You are the planning module of a mobile robot that searches a building for a person. Answer with JSON only.";
 
@@ -48,7 +107,7 @@ pub struct RegionInputs<'a> {
 
 /// The structured task (also what the offline reasoner reads): regions with their objects and
 /// graph distances from the robot.
-pub fn region_task(inp: &RegionInputs) -> RegionScoringTask {
+pub fn region_task(inp: &RegionInputs, variant: &RegionVariant) -> RegionScoringTask {
     let graph = inp.doc.graph();
     let dist = distances_from(&graph, inp.current_waypoint);
     let regions = inp
@@ -89,6 +148,8 @@ pub fn region_task(inp: &RegionInputs) -> RegionScoringTask {
         current_waypoint: inp.current_waypoint,
         regions,
         history: inp.history.to_vec(),
+        scores: variant.scores.clone(),
+        direct: variant.direct,
     }
 }
 
@@ -97,12 +158,27 @@ pub fn region_task(inp: &RegionInputs) -> RegionScoringTask {
 /// small model repeat or skip regions), with integer scores 0-10 as enums, which constrained
 /// decoders enforce where they ignore `minimum`/`maximum`.
 pub fn region_schema(names: &[String]) -> Value {
+    region_schema_for(names, &RegionVariant::full())
+}
+
+/// [`region_schema`] for a variant: only the scores it asks for; for `direct`, one region name.
+pub fn region_schema_for(names: &[String], variant: &RegionVariant) -> Value {
+    if variant.direct {
+        return json!({
+            "type": "object",
+            "required": ["region", "reason"],
+            "properties": {"region": {"type": "string", "enum": names}, "reason": {"type": "string"}}
+        });
+    }
     let score = json!({"type": "integer", "enum": (0..=10).collect::<Vec<u32>>()});
-    let entry = json!({
-        "type": "object",
-        "required": ["likelihood", "proximity", "recency", "reason"],
-        "properties": {"likelihood": score, "proximity": score, "recency": score, "reason": {"type": "string"}}
-    });
+    let mut required: Vec<String> = variant.scores.clone();
+    required.push("reason".into());
+    let mut properties = serde_json::Map::new();
+    for s in &variant.scores {
+        properties.insert(s.clone(), score.clone());
+    }
+    properties.insert("reason".into(), json!({"type": "string"}));
+    let entry = json!({"type": "object", "required": required, "properties": properties});
     let props: serde_json::Map<String, Value> =
         names.iter().map(|n| (n.clone(), entry.clone())).collect();
     json!({
@@ -114,7 +190,46 @@ pub fn region_schema(names: &[String]) -> Value {
 
 /// Builds the region-planner request; `image` is the waypoint-map PNG (needed for image views).
 pub fn region_request(inp: &RegionInputs, view: MapView, image: Option<&[u8]>) -> MllmRequest {
-    let task = region_task(inp);
+    region_request_for(inp, view, image, &RegionVariant::full())
+}
+
+/// The prompt text for a variant: Fig. 3 as it is for the full planner; the strategy items of
+/// left-out scores removed (and the rest renumbered) for the score ablations; the ending that
+/// asks for one region for `direct`.
+fn prompt_for(variant: &RegionVariant) -> String {
+    let (head, tail) = REGION_PROMPT
+        .split_once("Your search strategy should include:")
+        .expect("the region prompt has a strategy section");
+    if variant.direct {
+        return format!("{head}{REGION_DIRECT_PROMPT}");
+    }
+    let mut out = format!("{head}Your search strategy should include:");
+    let mut n = 0;
+    for line in tail.split_inclusive('\n') {
+        let item = ["likelihood", "proximity", "recency"]
+            .iter()
+            .find(|k| line.contains(&format!("{k} score")));
+        match item {
+            Some(k) if !variant.wants(k) => {}
+            Some(_) => {
+                n += 1;
+                let text = line.split_once(". ").map_or(line, |(_, t)| t);
+                out.push_str(&format!("{n}. {text}"));
+            }
+            None => out.push_str(line),
+        }
+    }
+    out
+}
+
+/// [`region_request`] for a variant of the planner (the ablations of section V-D).
+pub fn region_request_for(
+    inp: &RegionInputs,
+    view: MapView,
+    image: Option<&[u8]>,
+    variant: &RegionVariant,
+) -> MllmRequest {
+    let task = region_task(inp, variant);
     let names: Vec<String> = task.regions.iter().map(|r| r.name.clone()).collect();
     let context = if inp.context.is_empty() {
         "Relevant database entries: none.".to_string()
@@ -178,7 +293,8 @@ pub fn region_request(inp: &RegionInputs, view: MapView, image: Option<&[u8]>) -
             "The attached image is the waypoint map. The regions, with travel distances from your waypoint:\n{regions_text}\n"
         ),
     };
-    let user = REGION_PROMPT
+    let user = prompt_for(variant)
+        .replace("{answer_format}", &variant.answer_format())
         .replace("{time}", inp.time)
         .replace("{waypoint}", &inp.current_waypoint.to_string())
         .replace("{query}", inp.query)
@@ -203,7 +319,7 @@ pub fn region_request(inp: &RegionInputs, view: MapView, image: Option<&[u8]>) -
             bytes: png.to_vec(),
         });
     }
-    req.schema = Some(region_schema(&names));
+    req.schema = Some(region_schema_for(&names, variant));
     req.task = Some(serde_json::to_value(&task).expect("task serialises"));
     req.max_tokens = 2048;
     req
@@ -212,7 +328,27 @@ pub fn region_request(inp: &RegionInputs, view: MapView, image: Option<&[u8]>) -
 /// Domain check of an answer: every region exactly once, no unknown names, scores 0-10. Both the
 /// keyed form of [`region_schema`] and the list form printed in Fig. 3 are understood.
 pub fn check_region_answer(names: &[String]) -> impl Fn(&Value) -> Result<(), String> + '_ {
+    check_region_answer_for(names, RegionVariant::full())
+}
+
+/// [`check_region_answer`] for a variant: the scores it asks for; for `direct`, one known name.
+pub fn check_region_answer_for(
+    names: &[String],
+    variant: RegionVariant,
+) -> impl Fn(&Value) -> Result<(), String> + '_ {
     move |v: &Value| {
+        if variant.direct {
+            let Some(n) = v["region"].as_str() else {
+                return Err("the answer has no \"region\" string".into());
+            };
+            if !names.iter().any(|x| x == n) {
+                return Err(format!(
+                    "the answer names {n:?}, which is not a region of this map; the regions are {}",
+                    names.join(", ")
+                ));
+            }
+            return Ok(());
+        }
         let items = entries(v).ok_or("the answer has no \"regions\" object")?;
         let mut seen = HashSet::new();
         for (n, it) in &items {
@@ -227,7 +363,7 @@ pub fn check_region_answer(names: &[String]) -> impl Fn(&Value) -> Result<(), St
                     "region {n:?} appears more than once; give each region exactly once"
                 ));
             }
-            for k in ["likelihood", "proximity", "recency"] {
+            for k in variant.scores.iter().map(String::as_str) {
                 if !it[k].as_f64().is_some_and(|x| (0.0..=10.0).contains(&x)) {
                     return Err(format!(
                         "{n}: {k} must be a number from 0 to 10, got {}",

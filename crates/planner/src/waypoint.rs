@@ -176,6 +176,23 @@ pub fn waypoint_schema() -> Value {
     })
 }
 
+/// JSON Schema of the plain plan of the `no-scot` ablation: the ranking and the waypoint list.
+pub fn waypoint_schema_plain() -> Value {
+    let id = json!({"type": "integer", "minimum": 1});
+    json!({
+        "type": "object",
+        "required": ["ranking", "path"],
+        "properties": {
+            "ranking": {"type": "array", "items": {"type": "object", "required": ["path_num", "score"], "properties": {
+                "path_num": id, "score": {"type": "integer", "enum": (0..=10).collect::<Vec<u32>>()}, "reason": {"type": "string"}}}},
+            "path": {"type": "array", "minItems": 1, "items": id}
+        }
+    })
+}
+
+/// The answer format the plain (`no-scot`) prompt asks for instead of Fig. 4's step list.
+const PLAIN_FORMAT: &str = r#"{"ranking": [{"path_num": <n>, "score": <score>, "reason": "<reason>"}, ...], "path": [<waypoint>, <waypoint>, ...]}"#;
+
 /// Builds the waypoint-planner request; `scot: false` is the `no-scot` ablation.
 pub fn waypoint_request(
     inp: &WaypointInputs,
@@ -261,6 +278,22 @@ pub fn waypoint_request(
         .replace("{paths}", &paths_text)
         .replace("{map}", &map)
         .replace("{scot}", if scot { SCOT } else { "" });
+    // The plain prompt asks for the waypoint list, not the step-by-step walk of Fig. 4.
+    let user = if scot {
+        user
+    } else {
+        match (
+            user.find("in this JSON format: "),
+            user.find(". The plan must start"),
+        ) {
+            (Some(a), Some(b)) if a < b => format!(
+                "{}in this JSON format: {PLAIN_FORMAT}{}",
+                &user[..a],
+                &user[b..]
+            ),
+            _ => user,
+        }
+    };
     let mut req = MllmRequest::new(WAYPOINT_PATH, REGION_SYSTEM, &user);
     if view != MapView::Text
         && let Some(png) = image
@@ -270,7 +303,11 @@ pub fn waypoint_request(
             bytes: png.to_vec(),
         });
     }
-    req.schema = Some(waypoint_schema());
+    req.schema = Some(if scot {
+        waypoint_schema()
+    } else {
+        waypoint_schema_plain()
+    });
     let task = PathTask {
         time: inp.time.into(),
         query: inp.query.into(),
@@ -280,6 +317,7 @@ pub fn waypoint_request(
         region: inp.region.into(),
         paths: inp.paths.to_vec(),
         waypoint_objects: objects.into_iter().cloned().collect(),
+        scot,
     };
     req.task = Some(serde_json::to_value(&task).expect("task serialises"));
     req.max_tokens = 2048;
@@ -289,6 +327,12 @@ pub fn waypoint_request(
 /// The waypoint sequence of a plan: the first step's coordinate, then every step's first next
 /// waypoint.
 pub fn plan_waypoints(v: &Value) -> Vec<usize> {
+    if let Some(path) = v["path"].as_array() {
+        return path
+            .iter()
+            .map(|w| w.as_u64().map_or(0, |w| w as usize))
+            .collect();
+    }
     let steps = v["waypoints"].as_array().cloned().unwrap_or_default();
     let mut out = Vec::new();
     if let Some(first) = steps.first().and_then(|s| s["coordinate"].as_u64()) {

@@ -52,7 +52,8 @@ fn offline_reasoner_follows_the_schedule() {
     let lounge = scores.iter().find(|s| s.region == "Staff Lounge").unwrap();
     assert_eq!(lounge.likelihood, 0.0);
     let lobby = scores.iter().find(|s| s.region == "Main Lobby").unwrap();
-    assert_eq!(lobby.recency, 0.0);
+    // Searched ten minutes ago: a third of the way back to the full 10.
+    assert_eq!(lobby.recency, 3.0);
 }
 
 #[test]

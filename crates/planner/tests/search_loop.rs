@@ -106,9 +106,9 @@ fn offline_search_finds_the_scheduled_person() {
         &OfflineReasoner,
         &inputs,
         &SearchConfig::default(),
-    )
-    .unwrap();
-    let trace = episode.finish(&robot, found);
+    );
+    assert_eq!(found.error, None);
+    let trace = episode.finish(&robot, found.found);
     assert!(trace.result.success, "{:?}", trace.result);
     assert_eq!(
         trace.decisions[0]["chosen"], "ICU",

@@ -61,9 +61,11 @@ pub trait Robot {
     fn observe(&mut self) -> Vec<Detection>;
     /// Lets time pass while the robot stands still (reasoning latency).
     fn wait(&mut self, seconds: f64);
-    /// Turns once on the spot, looking; everyone seen (latest sighting per track).
+    /// Turns once on the spot, looking; everyone seen and not dismissed (latest sighting per
+    /// track).
     fn look_around(&mut self) -> Vec<Detection>;
-    /// Marks a track as checked and not the person sought: drives no longer stop for it.
+    /// Marks a track as checked and not the person sought: drives no longer stop for it for a
+    /// while (a misrecognised target gets another look later).
     fn dismiss(&mut self, track: usize);
 }
 
@@ -116,7 +118,12 @@ pub struct SimRobot {
     rng: ChaCha8Rng,
     /// Robot positions, one per step, for traces and pictures.
     pub trail: Vec<(f64, f64)>,
-    dismissed: Vec<usize>,
+    /// Tracks ruled out, with the time until which they are not reported again.
+    dismissed: Vec<(usize, f64)>,
+    /// How long a dismissed person stays dismissed, seconds: long enough not to stop for the
+    /// same stranger again on this leg, short enough that a misrecognised target is looked at
+    /// again later.
+    pub recheck_after_s: f64,
 }
 
 impl SimRobot {
@@ -150,7 +157,15 @@ impl SimRobot {
             rng: ChaCha8Rng::seed_from_u64(seed),
             trail: vec![(pose.x, pose.y)],
             dismissed: Vec::new(),
+            recheck_after_s: 180.0,
         }
+    }
+
+    /// Whether a track was dismissed recently enough not to be reported.
+    pub fn is_dismissed(&self, track: usize) -> bool {
+        self.dismissed
+            .iter()
+            .any(|&(t, until)| t == track && self.world.time_s < until)
     }
 
     /// Turns the robot on the spot (tests and scenario set-up).
@@ -282,11 +297,10 @@ impl Robot for SimRobot {
                 }
             }
             if stop_on_person && steps.is_multiple_of(10) {
-                let dismissed = self.dismissed.clone();
                 let seen: Vec<Detection> = self
                     .observe()
                     .into_iter()
-                    .filter(|d| !dismissed.contains(&d.track))
+                    .filter(|d| !self.is_dismissed(d.track))
                     .collect();
                 if !seen.is_empty() {
                     return DriveOutcome::PersonSeen(seen);
@@ -354,6 +368,9 @@ impl Robot for SimRobot {
             self.step_world(0.0, self.max_turn);
             if k % 10 == 0 || k + 1 == steps {
                 for d in self.observe() {
+                    if self.is_dismissed(d.track) {
+                        continue;
+                    }
                     match seen.iter_mut().find(|s| s.track == d.track) {
                         Some(s) => *s = d,
                         None => seen.push(d),
@@ -365,9 +382,9 @@ impl Robot for SimRobot {
     }
 
     fn dismiss(&mut self, track: usize) {
-        if !self.dismissed.contains(&track) {
-            self.dismissed.push(track);
-        }
+        let until = self.world.time_s + self.recheck_after_s;
+        self.dismissed.retain(|d| d.0 != track);
+        self.dismissed.push((track, until));
     }
 
     fn wait(&mut self, seconds: f64) {
