@@ -347,6 +347,15 @@ pub fn verify_attributes(task: &VerifyTask) -> Value {
         agree += 1;
         why.push(a.clone());
     }
+    // From afar a missed accessory is no evidence; at conversation distance every described
+    // accessory must show, which is what tells a look-alike from the person.
+    let all_accessories = want
+        .accessories
+        .iter()
+        .all(|w| seen.accessories.iter().any(|a| same(a, w)));
+    if task.close && !all_accessories {
+        return json!({"match": false, "reason": "close up, not every described accessory is there"});
+    }
     let ok = agree >= 2
         && (want.accessories.is_empty()
             || !seen.accessories.is_empty()
@@ -590,6 +599,20 @@ mod tests {
         assert!(!check(who("nurse", "blue scrubs", &["lanyard"])));
         assert!(!check(who("doctor", "blue scrubs", &["glasses"])));
         assert!(!check(who("person", "", &["glasses"])));
+        let close = |seen: Attributes| {
+            verify_attributes(&VerifyTask {
+                query: String::new(),
+                description: want.clone(),
+                observed: seen,
+                close: true,
+            })["match"]
+                == json!(true)
+        };
+        assert!(close(who("nurse", "blue scrubs", &["glasses"])));
+        assert!(
+            !close(who("nurse", "blue scrubs", &[])),
+            "a look-alike without the glasses"
+        );
     }
 
     #[test]

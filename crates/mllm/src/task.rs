@@ -174,4 +174,7 @@ pub struct VerifyTask {
     pub description: Attributes,
     /// What the camera recognised.
     pub observed: Attributes,
+    /// A close look at conversation distance, where every distinctive attribute should show.
+    #[serde(default)]
+    pub close: bool,
 }

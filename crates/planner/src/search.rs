@@ -130,6 +130,7 @@ pub fn matches(target: &Appearance, d: &Detection) -> bool {
         query: String::new(),
         description: attributes(target),
         observed: attributes(&d.appearance),
+        close: false,
     };
     mllm_search_mllm::offline::verify_attributes(&task)["match"] == json!(true)
 }
@@ -232,7 +233,7 @@ impl Searcher<'_> {
         seen: Vec<Detection>,
     ) -> Result<Option<(f64, f64)>, MllmError> {
         for d in seen {
-            let req = verify_request(self.inp.query, self.inp.appearance, &d.appearance);
+            let req = verify_request(self.inp.query, self.inp.appearance, &d.appearance, false);
             let verdict = ask(self.mllm, &req, &check_verdict, self.cfg.max_reasks);
             let (ok, reason, answer) = match verdict {
                 Ok(a) => (
@@ -274,12 +275,26 @@ impl Searcher<'_> {
                     let t = 1.0 - 1.2 / dist;
                     robot.drive_to(p.x + (d.x - p.x) * t, p.y + (d.y - p.y) * t, false);
                 }
-                let closer = robot.observe().into_iter().find(|c| c.track == d.track);
-                let Some(c) = closer else {
-                    return Ok(Some((d.x, d.y)));
-                };
-                if self.confirm(robot, episode, &c)? {
-                    return Ok(Some((c.x, c.y)));
+                // Up to three close looks (the camera misses attributes now and then); the
+                // first that confirms wins.
+                let mut last = (d.x, d.y);
+                let mut looked = false;
+                for k in 0..3 {
+                    if k > 0 {
+                        robot.wait(1.0);
+                    }
+                    let Some(c) = robot.observe().into_iter().find(|c| c.track == d.track) else {
+                        continue;
+                    };
+                    looked = true;
+                    last = (c.x, c.y);
+                    if self.confirm(robot, episode, &c)? {
+                        return Ok(Some(last));
+                    }
+                }
+                if !looked {
+                    // Out of sight at close range (occluded): go by the first verdict.
+                    return Ok(Some(last));
                 }
             }
             robot.dismiss(d.track);
@@ -294,7 +309,7 @@ impl Searcher<'_> {
         episode: &mut Episode,
         c: &Detection,
     ) -> Result<bool, MllmError> {
-        let req = verify_request(self.inp.query, self.inp.appearance, &c.appearance);
+        let req = verify_request(self.inp.query, self.inp.appearance, &c.appearance, true);
         match ask(self.mllm, &req, &check_verdict, self.cfg.max_reasks) {
             Ok(a) => {
                 let ok = a.json["match"] == json!(true);

@@ -38,14 +38,25 @@ fn describe(a: &Attributes) -> String {
     }
 }
 
-/// The verification request for one observed person.
-pub fn verify_request(query: &str, description: &Appearance, observed: &Appearance) -> MllmRequest {
+/// What the prompt adds for the close, confirming look.
+const CLOSE: &str = "This is a close look at conversation distance: every distinctive attribute of the description should be visible now; if one is missing, the person is probably a look-alike, so answer false.";
+
+/// The verification request for one observed person; `close` for the confirming look at
+/// conversation distance.
+pub fn verify_request(
+    query: &str,
+    description: &Appearance,
+    observed: &Appearance,
+    close: bool,
+) -> MllmRequest {
     let task = VerifyTask {
         query: query.into(),
         description: attributes(description),
         observed: attributes(observed),
+        close,
     };
     let user = VERIFY_PROMPT
+        .replace("{close}", if close { CLOSE } else { "" })
         .replace("{query}", query)
         .replace("{description}", &describe(&task.description))
         .replace("{observed}", &describe(&task.observed));
