@@ -586,19 +586,27 @@ mod tests {
             accessories: acc.iter().map(|s| s.to_string()).collect(),
         };
         let want = who("nurse", "blue scrubs", &["glasses"]);
-        let check = |seen: Attributes| {
+        let look = |seen: Attributes, close: bool| {
             verify_attributes(&VerifyTask {
                 query: String::new(),
                 description: want.clone(),
                 observed: seen,
+                close,
             })["match"]
                 == json!(true)
         };
+        let check = |seen: Attributes| look(seen, false);
+        let close = |seen: Attributes| look(seen, true);
         assert!(check(who("nurse", "blue scrubs", &["glasses"])));
         assert!(check(who("nurse", "blue scrubs", &[])));
         assert!(!check(who("nurse", "blue scrubs", &["lanyard"])));
         assert!(!check(who("doctor", "blue scrubs", &["glasses"])));
         assert!(!check(who("person", "", &["glasses"])));
+        assert!(close(who("nurse", "blue scrubs", &["glasses"])));
+        assert!(
+            !close(who("nurse", "blue scrubs", &[])),
+            "close up, a look-alike without the glasses"
+        );
         let close = |seen: Attributes| {
             verify_attributes(&VerifyTask {
                 query: String::new(),
