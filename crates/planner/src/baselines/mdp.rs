@@ -17,13 +17,13 @@ pub struct MdpParams {
 }
 
 impl Default for MdpParams {
-    /// Four decisions ahead, discount 0.9, and a full crossing of a 50 m building costing half
-    /// the reward of a certain find.
+    /// Four decisions ahead, discount 0.9, and a full crossing of a 50 m building costing a
+    /// fifth of the reward of a certain find.
     fn default() -> MdpParams {
         MdpParams {
             horizon: 4,
             discount: 0.9,
-            cost_per_m: 0.01,
+            cost_per_m: 0.004,
         }
     }
 }
