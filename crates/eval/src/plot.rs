@@ -72,11 +72,15 @@ fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, t: &Table) -> Result<
             chart
                 .configure_mesh()
                 .disable_x_mesh()
-                .x_labels(4)
+                .x_labels(9)
                 .x_label_formatter(&|x| {
-                    let k = (x - 0.5).round() as usize;
+                    // Labels at the group centres (0.5, 1.5, ...), none at the edges.
+                    let k = x - 0.5;
+                    if (k - k.round()).abs() > 1e-6 {
+                        return String::new();
+                    }
                     ScheduleType::ALL
-                        .get(k)
+                        .get(k.round() as usize)
                         .map(|s| s.key().to_string())
                         .unwrap_or_default()
                 })

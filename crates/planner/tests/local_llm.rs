@@ -136,4 +136,106 @@ fn region_scoring_through_a_real_llama_cpp_server() {
         "local SmolLM2-135M via llama.cpp: {} call(s), {} re-ask(s), {} prompt + {} completion tokens, {:.0} ms",
         meter.calls, meter.reasks, meter.prompt_tokens, meter.completion_tokens, meter.latency_ms
     );
+    short_episode_through(&client, &doc, &env);
+}
+
+/// A one-minute search episode (mllm-search method) through the same server: every decision
+/// goes to the real model, bad answers are re-asked or fall back, and the trace shows them.
+fn short_episode_through(client: &OpenAiClient, doc: &GraphDocument, env: &Environment) {
+    use mllm_search_planner::method::Method;
+    use mllm_search_planner::search::{ReasoningTime, SearchConfig, SearchInputs, run_search};
+    use mllm_search_sim::episode::{Episode, EpisodeSpec};
+    use mllm_search_sim::itinerary::{Itinerary, Stay};
+    use mllm_search_sim::person::{Appearance, Person};
+    use mllm_search_sim::robot::{Pose, SimRobot};
+    use mllm_search_sim::world::World;
+    let grid = env.rasterise(0.05);
+    let at = |region: &str| {
+        let r = doc.regions.iter().find(|r| r.id == region).unwrap();
+        let w = &doc.waypoints[r.waypoints[0] - 1];
+        (w.x, w.y)
+    };
+    let look = Appearance {
+        role: "doctor".into(),
+        clothing: "green scrubs".into(),
+        accessories: vec![],
+    };
+    let stay = Stay {
+        region: "main_lobby".into(),
+        from: 600,
+        to: 700,
+        activity: String::new(),
+        near: None,
+    };
+    let people = vec![Person::new(
+        "Dr. Maya Rivera",
+        look.clone(),
+        Itinerary(vec![stay]),
+        at("main_lobby"),
+    )];
+    let world = World::new(&grid, doc.clone(), people, 615.0 * 60.0, 3);
+    let start = at("exam_rooms");
+    let mut robot = SimRobot::new(
+        world,
+        &grid,
+        Pose {
+            x: start.0,
+            y: start.1,
+            theta: 0.0,
+        },
+        615.0 * 60.0 + 60.0,
+        4,
+    );
+    let mut episode = Episode::new(
+        EpisodeSpec {
+            target: 0,
+            start_s: 615.0 * 60.0,
+            time_limit_s: 60.0,
+            success_distance_m: 3.0,
+        },
+        &robot,
+    );
+    let database =
+        vec!["Dr. Maya Rivera's schedule: 10:00-11:40 clinic in the Main Lobby".to_string()];
+    let inputs = SearchInputs {
+        doc,
+        grid: &grid,
+        query: "Find Dr. Maya Rivera, a doctor in green scrubs.",
+        appearance: &look,
+        database: &database,
+        image: None,
+        view: MapView::Text,
+    };
+    let cfg = SearchConfig {
+        method: Method::MllmSearch,
+        max_reasks: 1,
+        reasoning: ReasoningTime::Modelled,
+        ..SearchConfig::default()
+    };
+    let t0 = Instant::now();
+    let out = run_search(&mut robot, &mut episode, client, &inputs, &cfg);
+    let trace = episode.finish(&robot, out.found);
+    assert_eq!(out.error, None, "the server answered every call");
+    assert!(out.calls >= 1 && out.usage.prompt_tokens > 0);
+    let region = trace
+        .decisions
+        .iter()
+        .find(|d| d["kind"] == "region")
+        .expect("a region decision");
+    assert!(
+        region["cost"]["prompt_tokens"].as_u64().unwrap() > 0,
+        "{region}"
+    );
+    assert!(
+        region.get("scores").is_some() || region["fell_back"] == true,
+        "{region}"
+    );
+    eprintln!(
+        "local one-minute episode: {} decisions, {} calls, {} fallbacks, success {}, {:.0} s",
+        trace.decisions.len(),
+        out.calls,
+        out.fallbacks,
+        trace.result.success,
+        t0.elapsed().as_secs_f64()
+    );
 }
