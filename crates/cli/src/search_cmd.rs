@@ -84,15 +84,21 @@ pub fn search(args: SearchArgs) -> Result<()> {
     });
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     let mut mllm_args = args.mllm.clone();
-    let transcript = mllm_args
-        .transcript
-        .get_or_insert_with(|| out.join("transcript.jsonl"))
-        .clone();
-    if transcript.starts_with(&out) && transcript.exists() {
-        std::fs::remove_file(&transcript)
-            .with_context(|| format!("replacing {}", transcript.display()))?;
+    // Every call is recorded next to the trace, unless this run replays a recording (then the
+    // recording is the transcript, and is read before anything in the folder is replaced).
+    if mllm_args.replay.is_none() && mllm_args.transcript.is_none() {
+        mllm_args.transcript = Some(out.join("transcript.jsonl"));
     }
-    let mllm = mllm_args.backend()?;
+    let mllm = {
+        if let Some(t) = &mllm_args.transcript
+            && t.starts_with(&out)
+            && t.exists()
+        {
+            std::fs::remove_file(t).with_context(|| format!("replacing {}", t.display()))?;
+        }
+        mllm_args.backend()?
+    };
+    let transcript = mllm_args.transcript.clone();
     let site = Site::build(&sc.env)?;
     let opts = RunOptions {
         method: args.method,
@@ -197,7 +203,16 @@ pub fn search(args: SearchArgs) -> Result<()> {
         println!("stopped early: {e}");
     }
     println!("trace: {}", trace_path.display());
-    println!("transcript: {}", transcript.display());
+    match &transcript {
+        Some(t) => println!("transcript: {}", t.display()),
+        None => println!(
+            "transcript: replayed from {}",
+            mllm_args
+                .replay
+                .as_ref()
+                .map_or(String::new(), |r| r.display().to_string())
+        ),
+    }
     println!("picture: {}", png_path.display());
     Ok(())
 }

@@ -1,22 +1,22 @@
 //! The offline reasoner: the embedded default when no model endpoint is configured.
 //!
 //! It is not an LLM and never claims to be one: every result names it `offline-reasoner/1`. It
-//! answers region-scoring (Fig. 3) and waypoint-path (Fig. 4, see [`rank_paths`]) requests from
-//! the structured task the planner attaches, with these rules for regions:
+//! answers every request the planners send from the structured task they attach:
 //!
-//! - likelihood (0-10): a database line about the person (it names them; any line when the
-//!   query names nobody) or the query itself that names the region and whose time window holds
-//!   the current time gives 10; one whose window has passed or not begun gives 3;
-//!   one with no time gives 6; a line saying the region is closed, cancelled or empty gives 0.
-//!   Otherwise the TF-IDF cosine of query and context against the region's name, description and
-//!   objects, scaled so the most similar region gets 3.
-//! - proximity (0-5): 5 for the nearest region, falling linearly to 0 for the farthest.
-//! - recency (0-5): 5 for regions not searched yet; the most recently searched gets 0, the one
-//!   before 2.5, then 3.3, 3.75, ... (5 (1 - 1/k) for the k-th most recent).
+//! - region scores (Fig. 3, [`score_regions`]): likelihood 0-10 by the rules of
+//!   [`crate::evidence`] (schedule windows, event reports, closures, moves), else the TF-IDF
+//!   similarity of query and context to the region's name, description and objects (0-3);
+//!   proximity 0-5 by graph distance (nearest 5, farthest 0); recency 0-10 by minutes since the
+//!   region was last searched (0 just now, 10 after [`RECENCY_MIN`]). Proximity has half the
+//!   range on purpose: under eq. 7's plain sum it breaks ties between equally likely regions
+//!   but never outweighs a schedule entry that places the person somewhere now. Only the
+//!   requested scores are given; `direct` requests get the most likely region by name.
+//! - paths (Fig. 4, [`rank_paths`]), single-stage plans ([`plan_single_stage`]), the
+//!   baselines' user model ([`location_probabilities`]) and verification
+//!   ([`verify_attributes`]).
 //!
-//! Proximity and recency use half the range on purpose: under eq. 7's plain sum they break ties
-//! between equally likely regions and steer away from repeats, but never outweigh a schedule
-//! entry that places the person somewhere now.
+//! Token counts are estimates ([`estimate_tokens`]), so that the latency model and the reports
+//! see the size of each decision.
 
 use std::time::Instant;
 
