@@ -66,7 +66,7 @@ impl ScheduleType {
 
 /// Where the robot starts.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(untagged, deny_unknown_fields)]
+#[serde(try_from = "PlaceSpec", into = "PlaceSpec")]
 pub enum Place {
     /// At the first waypoint of a region (id or display name).
     Region {
@@ -85,6 +85,72 @@ pub enum Place {
         /// y, metres.
         y: f64,
     },
+}
+
+/// `robot_start` as written: one of `{region}`, `{waypoint}` or `{x, y}`; a struct rather
+/// than an untagged enum so that a typo is named with the keys expected.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlaceSpec {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    region: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    waypoint: Option<usize>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    x: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    y: Option<f64>,
+}
+
+impl TryFrom<PlaceSpec> for Place {
+    type Error = String;
+
+    fn try_from(p: PlaceSpec) -> Result<Place, String> {
+        match p {
+            PlaceSpec {
+                region: Some(region),
+                waypoint: None,
+                x: None,
+                y: None,
+            } => Ok(Place::Region { region }),
+            PlaceSpec {
+                region: None,
+                waypoint: Some(waypoint),
+                x: None,
+                y: None,
+            } => Ok(Place::Waypoint { waypoint }),
+            PlaceSpec {
+                region: None,
+                waypoint: None,
+                x: Some(x),
+                y: Some(y),
+            } => Ok(Place::Point { x, y }),
+            _ => Err(
+                "robot_start takes exactly one of {region: ID}, {waypoint: N} or {x: .., y: ..}"
+                    .into(),
+            ),
+        }
+    }
+}
+
+impl From<Place> for PlaceSpec {
+    fn from(p: Place) -> PlaceSpec {
+        match p {
+            Place::Region { region } => PlaceSpec {
+                region: Some(region),
+                ..PlaceSpec::default()
+            },
+            Place::Waypoint { waypoint } => PlaceSpec {
+                waypoint: Some(waypoint),
+                ..PlaceSpec::default()
+            },
+            Place::Point { x, y } => PlaceSpec {
+                x: Some(x),
+                y: Some(y),
+                ..PlaceSpec::default()
+            },
+        }
+    }
 }
 
 /// One stay of a person's true itinerary, with clock times.
@@ -212,6 +278,66 @@ impl LoadedScenario {
     }
 }
 
+/// Minutes of a strict 24-hour "HH:MM" (two digits, colon, two digits; nothing else).
+fn clock_minutes(v: &str) -> Option<u32> {
+    let b = v.as_bytes();
+    let digits = [0, 1, 3, 4]
+        .iter()
+        .all(|&i| b.get(i).is_some_and(u8::is_ascii_digit));
+    if b.len() != 5 || b[2] != b':' || !digits {
+        return None;
+    }
+    minutes(v)
+}
+
+/// 1-based line where a dotted field path (`target.itinerary[1].region`) is written, found by
+/// walking the YAML text key by key and list item by list item (block and flow style).
+fn locate(text: &str, path: &str) -> Option<usize> {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut at = 0usize;
+    let mut parts = Vec::new();
+    for seg in path.split('.') {
+        let (key, idx) = match seg.split_once('[') {
+            Some((k, rest)) => (k, rest.trim_end_matches(']').parse::<usize>().ok()),
+            None => (seg, None),
+        };
+        parts.push((key, idx));
+    }
+    let key_at = |line: &str, key: &str| {
+        let t = line.trim_start().trim_start_matches("- ");
+        t.starts_with(&format!("{key}:"))
+            || line.contains(&format!("{{{key}:"))
+            || line.contains(&format!(", {key}:"))
+    };
+    for (n, (key, idx)) in parts.iter().enumerate() {
+        // The key on this line (flow style) or a later one.
+        let k = (at..lines.len()).find(|&i| key_at(lines[i], key))?;
+        at = k;
+        if let Some(i) = idx {
+            // The i-th list item after the key, at the indentation of the first.
+            let items: Vec<usize> = (k + 1..lines.len())
+                .take_while(|&j| {
+                    let l = lines[j];
+                    l.trim().is_empty() || l.starts_with(' ') || l.starts_with('-')
+                })
+                .filter(|&j| lines[j].trim_start().starts_with("- "))
+                .collect();
+            let indent = items
+                .first()
+                .map(|&j| lines[j].len() - lines[j].trim_start().len())?;
+            let same: Vec<usize> = items
+                .into_iter()
+                .filter(|&j| lines[j].len() - lines[j].trim_start().len() == indent)
+                .collect();
+            at = *same.get(*i)?;
+            if n + 1 == parts.len() {
+                return Some(at + 1);
+            }
+        }
+    }
+    Some(at + 1)
+}
+
 /// 1-based line of the first occurrence of `needle` at or after `from_line`, for messages.
 fn line_of(text: &str, needle: &str, from_line: usize) -> Option<usize> {
     text.lines()
@@ -235,7 +361,7 @@ pub fn parse_scenario(path: &Path, text: &str) -> Result<LoadedScenario, EvalErr
     })?;
     let field = |name: &str, needle: &str, message: String| EvalError::Field {
         path: path.to_path_buf(),
-        line: line_of(text, needle, 1),
+        line: locate(text, name).or_else(|| line_of(text, needle, 1)),
         field: name.to_string(),
         message,
     };
@@ -297,15 +423,13 @@ pub fn parse_scenario(path: &Path, text: &str) -> Result<LoadedScenario, EvalErr
             .map(|r| r.id.clone())
     };
     let time = |name: &str, value: &str| -> Result<u32, EvalError> {
-        minutes(value)
-            .filter(|_| value.trim().len() == 5)
-            .ok_or_else(|| {
-                field(
-                    name,
-                    value,
-                    format!("{value:?} is not a time; expected \"HH:MM\" (24-hour clock)"),
-                )
-            })
+        clock_minutes(value).ok_or_else(|| {
+            field(
+                name,
+                value,
+                format!("{value:?} is not a time; expected \"HH:MM\" (24-hour clock)"),
+            )
+        })
     };
     let start_min = time("start_time", &scenario.start_time)?;
     if !(scenario.time_limit_min > 0.0 && scenario.time_limit_min <= 24.0 * 60.0) {

@@ -424,11 +424,28 @@ fn a_typo_in_a_key_is_a_syntax_error_naming_it() {
 }
 
 #[test]
-fn probe_nested_typos() {
-    for (a, b) in [("{region: main_lobby}", "{regoin: main_lobby}"), ("- {region: patient_ward, from:", "- {region: patient_ward, form:"), ("appearance: {role: doctor, clothing: white coat, accessories: [stethoscope]}", "appearance: {role: doctor, clothes: white coat, accessories: [stethoscope]}")] {
-        let text = edit(&shifted_01_text(), a, b);
-        let (_, shown) = parse_err(&text);
-        eprintln!("PROBE: {shown}");
+fn typos_in_nested_keys_are_named_with_their_line() {
+    let original = shifted_01_text();
+    for (from, to, key, expected) in [
+        (
+            "{region: patient_ward, from: \"08:30\"",
+            "{region: patient_ward, form: \"08:30\"",
+            "form",
+            "`from`",
+        ),
+        (
+            "{role: doctor, clothing: white coat, accessories: [stethoscope]}",
+            "{role: doctor, clothes: white coat, accessories: [stethoscope]}",
+            "clothes",
+            "`clothing`",
+        ),
+    ] {
+        let line = line_containing(&original, from);
+        let (e, shown) = parse_err(&edit(&original, from, to));
+        assert!(matches!(e, EvalError::Syntax { .. }), "{e:?}");
+        assert!(shown.contains(&format!("unknown field `{key}`")), "{shown}");
+        assert!(shown.contains(&format!("line {line} column")), "{shown}");
+        assert!(shown.contains(expected), "{shown}");
     }
 }
 
@@ -555,15 +572,14 @@ fn unknown_robot_start_region_is_named() {
     assert!(shown.contains("main_lobby, elevator_lobby"), "{shown}");
 }
 
-// Known bugs, kept as ignored tests so that `cargo test -- --ignored` shows them. Each one
-// asserts the behaviour docs/scenarios.md promises.
+// Regressions: bugs found while writing these tests, now fixed. Each asserts the behaviour
+// docs/scenarios.md promises.
 
-/// Line numbers come from the first occurrence of the bad value anywhere in the file
-/// (`line_of(text, needle, 1)`), not from the field's own place, so a value that also appears
-/// earlier (here "bed" in the query "lab results for bed 2" on line 11) gets the wrong line.
+/// The line is the field's own, even when the bad value also appears earlier (here "bed" in the
+/// query "lab results for bed 2" on line 11).
 #[test]
-#[ignore = "bug: error line is the first occurrence of the value in the file, not the field's line"]
-fn bug_line_of_a_near_error_in_a_distractor() {
+
+fn regression_line_of_a_near_error_in_a_distractor() {
     let original = shifted_01_text();
     let needle = "activity: waiting, near: chair}";
     let line = line_containing(&original, needle);
@@ -571,11 +587,11 @@ fn bug_line_of_a_near_error_in_a_distractor() {
     field_err(&text, "distractors[2].itinerary[0].near", line);
 }
 
-/// Itinerary-order errors are located by the person's name, whose first occurrence is in the
-/// query (line 10), not in `target:` (lines 12-18).
+/// Itinerary-order errors point into the target block, not at the query line that also names
+/// the person.
 #[test]
-#[ignore = "bug: itinerary-order error points at the query line that mentions the person"]
-fn bug_line_of_an_out_of_order_itinerary() {
+
+fn regression_line_of_an_out_of_order_itinerary() {
     let original = shifted_01_text();
     let text = edit(
         &original,
@@ -595,24 +611,44 @@ fn bug_line_of_an_out_of_order_itinerary() {
     );
 }
 
-/// Times are checked by `minutes(value)` plus "5 characters long", which lets through values
-/// the schema's `^([01][0-9]|2[0-3]):[0-5][0-9]$` rejects: "+9:30", "1:30a", "9:30 " (inside
-/// quotes), "1:005".
+/// Times are exactly what the schema's `^([01][0-9]|2[0-3]):[0-5][0-9]$` allows: "+9:30",
+/// "9:30a" and "9:305" are rejected (start times between 09:30 and 09:52, when everyone is
+/// somewhere, so nothing else rejects them).
 #[test]
-#[ignore = "bug: malformed clock times such as \"+9:30\" and \"1:30a\" are accepted"]
-fn bug_malformed_times_are_accepted() {
-    for bad in ["+9:30", "1:30a", "1:005", "09:3x"] {
+
+fn regression_malformed_times_are_rejected() {
+    let mut accepted = Vec::new();
+    for bad in ["+9:30", "9:30a", "9:305", "+9:45"] {
+        assert!(!is_clock(bad));
         let text = edit(
             &shifted_01_text(),
             "start_time: \"10:10\"",
             &format!("start_time: \"{bad}\""),
         );
-        assert!(!is_clock(bad));
         match parse_scenario(fake_path(), &text) {
-            Ok(sc) => panic!("start_time {bad:?} was accepted as minute {}", sc.start_min),
+            Ok(sc) => accepted.push(format!("{bad:?} as minute {}", sc.start_min)),
             Err(e) => assert!(e.to_string().contains("field `start_time`"), "{e}"),
         }
     }
+    assert!(accepted.is_empty(), "start_time accepted: {accepted:?}");
+}
+
+/// A typo inside `robot_start` is named with the keys expected (region, waypoint, x, y), not
+/// serde's "data did not match any variant of untagged enum".
+#[test]
+
+fn regression_typo_in_robot_start_is_named() {
+    let text = edit(
+        &shifted_01_text(),
+        "{region: main_lobby}",
+        "{regoin: main_lobby}",
+    );
+    let (_, shown) = parse_err(&text);
+    assert!(shown.contains("line 8"), "{shown}");
+    assert!(
+        shown.contains("regoin") && shown.contains("region") && shown.contains("waypoint"),
+        "{shown}"
+    );
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -818,15 +854,11 @@ fn a_killed_bench_resumes_to_the_same_results() {
     std::fs::remove_dir_all(&out).ok();
 }
 
-/// results.jsonl is written with serde_json's shortest float repr but read back with its
-/// default (not `float_roundtrip`) parser, which may be off by an ULP: 189.11948811440814, the
-/// path length of hospital-shifted-01 / random-walk / seed 0, reads back as 189.11948811440817.
-/// So a resumed benchmark's records (and `table` of them) differ in the last bits from an
-/// uninterrupted run's, and records read from the file differ from the ones `run_bench`
-/// returned.
+/// results.jsonl round-trips floats exactly (serde_json's `float_roundtrip`), so a resumed
+/// benchmark's records equal an uninterrupted run's: 189.11948811440814 used to read back as
+/// 189.11948811440817.
 #[test]
-#[ignore = "bug: records in results.jsonl do not round-trip f64 exactly (serde_json without float_roundtrip)"]
-fn bug_results_jsonl_does_not_round_trip_floats() {
+fn regression_results_jsonl_round_trips_floats() {
     let record: EpisodeRecord = serde_json::from_value(json!({
         "scenario": "hospital-shifted-01", "environment": "hospital", "schedule_type": "shifted",
         "method": "random-walk", "seed": 0, "model": "offline-reasoner/1",
@@ -837,7 +869,8 @@ fn bug_results_jsonl_does_not_round_trip_floats() {
         "fallbacks": 0, "error": null
     }))
     .unwrap();
-    let dir = std::env::temp_dir().join(format!("mllm-search-eval-roundtrip-{}", std::process::id()));
+    let dir =
+        std::env::temp_dir().join(format!("mllm-search-eval-roundtrip-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("results.jsonl");
     std::fs::write(&path, serde_json::to_string(&record).unwrap() + "\n").unwrap();
