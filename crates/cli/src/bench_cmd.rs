@@ -7,7 +7,9 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use mllm_search_eval::bench::{BenchPlan, run_bench, table, table_csv, table_markdown};
+use mllm_search_eval::bench::{
+    BenchPlan, run_bench, table, table_csv, table_markdown, usage_markdown,
+};
 use mllm_search_eval::plot::{table_png, table_svg};
 use mllm_search_eval::runner::RunOptions;
 use mllm_search_eval::scenario::load_scenario;
@@ -37,6 +39,9 @@ pub struct BenchArgs {
     /// Skip the per-episode trace.json and episode.png.
     #[arg(long)]
     pub no_pictures: bool,
+    /// Discard earlier results in --out instead of resuming them.
+    #[arg(long)]
+    pub fresh: bool,
     /// How the map reaches the model: image, text or both [default: image for vision models].
     #[arg(long)]
     pub view: Option<String>,
@@ -104,6 +109,7 @@ pub fn bench(args: BenchArgs) -> Result<()> {
         options: opts,
         pictures: !args.no_pictures,
         jobs,
+        fresh: args.fresh,
     };
     let total = scenarios.len() * methods.len() * args.seeds as usize;
     eprintln!(
@@ -133,6 +139,8 @@ pub fn bench(args: BenchArgs) -> Result<()> {
         Ok(p)
     };
     write("table.md", md.as_bytes())?;
+    let usage = usage_markdown(&records);
+    write("usage.md", usage.as_bytes())?;
     write("table.csv", table_csv(&t).as_bytes())?;
     write("table.png", &table_png(&t).map_err(anyhow::Error::msg)?)?;
     write(
@@ -141,6 +149,7 @@ pub fn bench(args: BenchArgs) -> Result<()> {
     )?;
     let errors = records.iter().filter(|r| r.error.is_some()).count();
     println!("{md}");
+    println!("{usage}");
     println!(
         "{} episodes ({} model errors) in {:.1} s; ST is minutes over successful episodes",
         records.len(),
@@ -148,7 +157,7 @@ pub fn bench(args: BenchArgs) -> Result<()> {
         t0.elapsed().as_secs_f64()
     );
     println!(
-        "wrote {}/table.md, table.csv, table.png, table.svg, results.jsonl{}",
+        "wrote {}/table.md, table.csv, table.png, table.svg, usage.md, results.jsonl{}",
         args.out.display(),
         if plan.pictures {
             ", episodes/<scenario>/<method>-s<seed>/"

@@ -33,6 +33,21 @@ pub struct BenchPlan<'a> {
     pub pictures: bool,
     /// Episodes run at once (and so MLLM calls in flight at most).
     pub jobs: usize,
+    /// Discard earlier results in `out` instead of resuming.
+    pub fresh: bool,
+}
+
+/// What must match for a folder's results to be resumed: the build, the backend and the run
+/// settings (methods, scenarios and seeds may grow).
+fn manifest(plan: &BenchPlan, mllm: &dyn Mllm) -> serde_json::Value {
+    serde_json::json!({
+        "format": "mllm-search.bench/1",
+        "version": env!("CARGO_PKG_VERSION"),
+        "model": mllm.name(),
+        "view": plan.options.view,
+        "reasoning": plan.options.reasoning,
+        "max_reasks": plan.options.max_reasks,
+    })
 }
 
 /// Reads a results file: the records and the number of unreadable lines dropped (a run killed
@@ -78,6 +93,45 @@ pub fn run_bench(
 ) -> Result<Vec<EpisodeRecord>, EvalError> {
     std::fs::create_dir_all(plan.out).map_err(|e| EvalError::write(plan.out, e))?;
     let results = plan.out.join("results.jsonl");
+    let manifest_path = plan.out.join("bench.json");
+    if plan.fresh {
+        for p in [&results, &manifest_path] {
+            if p.exists() {
+                std::fs::remove_file(p).map_err(|e| EvalError::write(p, e))?;
+            }
+        }
+        let episodes = plan.out.join("episodes");
+        if episodes.exists() {
+            std::fs::remove_dir_all(&episodes).map_err(|e| EvalError::write(&episodes, e))?;
+        }
+    }
+    let want = manifest(plan, mllm);
+    match std::fs::read_to_string(&manifest_path) {
+        Ok(text) => {
+            let have: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
+            if have != want {
+                return Err(EvalError::Mismatch {
+                    path: manifest_path.clone(),
+                    message: format!(
+                        "the results here were made with {have}, this run is {want}; resuming would mix them. Use another --out, or --fresh to start over"
+                    ),
+                });
+            }
+        }
+        Err(_) if results.exists() => {
+            return Err(EvalError::Mismatch {
+                path: manifest_path.clone(),
+                message: "results.jsonl is here without the bench.json saying how it was made; use another --out, or --fresh to start over".into(),
+            });
+        }
+        Err(_) => {
+            std::fs::write(
+                &manifest_path,
+                serde_json::to_string_pretty(&want).expect("manifest"),
+            )
+            .map_err(|e| EvalError::write(&manifest_path, e))?;
+        }
+    }
     let (old, bad) = read_results(&results)?;
     let mut seen = HashSet::new();
     let old: Vec<EpisodeRecord> = old.into_iter().filter(|r| seen.insert(r.key())).collect();
@@ -335,6 +389,33 @@ pub fn table_csv(t: &Table) -> String {
                 String::new()
             },
             c.st_all_min
+        ));
+    }
+    out
+}
+
+/// Model use per method as Markdown: episodes, calls per episode, prompt and completion tokens
+/// per call, fallbacks; estimated tokens for the offline reasoner.
+pub fn usage_markdown(records: &[EpisodeRecord]) -> String {
+    let mut by: BTreeMap<Method, Vec<&EpisodeRecord>> = BTreeMap::new();
+    for r in records {
+        by.entry(r.method).or_default().push(r);
+    }
+    let mut out = String::from(
+        "| Method | episodes | calls / episode | prompt tokens / call | completion tokens / call | fallbacks |\n|---|---|---|---|---|---|\n",
+    );
+    for (m, rs) in by {
+        let n = rs.len().max(1) as f64;
+        let calls: u64 = rs.iter().map(|r| r.calls).sum();
+        let c = calls.max(1) as f64;
+        out.push_str(&format!(
+            "| {} | {} | {:.1} | {:.0} | {:.0} | {} |\n",
+            m.label(),
+            rs.len(),
+            calls as f64 / n,
+            rs.iter().map(|r| r.usage.prompt_tokens).sum::<u64>() as f64 / c,
+            rs.iter().map(|r| r.usage.completion_tokens).sum::<u64>() as f64 / c,
+            rs.iter().map(|r| r.fallbacks).sum::<u64>()
         ));
     }
     out

@@ -37,6 +37,15 @@ pub enum EvalError {
         /// What was wrong and what was expected.
         message: String,
     },
+    /// An output folder holds results of a different configuration, which a resume must not
+    /// mix in.
+    #[error("{}: {message}", path.display())]
+    Mismatch {
+        /// The folder's manifest.
+        path: PathBuf,
+        /// What differs and what to do.
+        message: String,
+    },
     /// The map of the scenario's environment could not be built.
     #[error(transparent)]
     Map(#[from] mllm_search_map::MapError),

@@ -756,6 +756,7 @@ fn a_killed_bench_resumes_to_the_same_results() {
         options: RunOptions::default(),
         pictures: false,
         jobs: 2,
+        fresh: false,
     };
     let calls = std::sync::atomic::AtomicUsize::new(0);
     let progress = |done: usize, total: usize, _: &EpisodeRecord| {
@@ -851,6 +852,25 @@ fn a_killed_bench_resumes_to_the_same_results() {
     );
     // The table read back from the file alone is the same too.
     assert_eq!(table_csv(&table(&read)), table_csv(&t1));
+    // Other settings must not resume into these results; --fresh starts over.
+    let other = BenchPlan {
+        options: RunOptions {
+            max_reasks: 1,
+            ..RunOptions::default()
+        },
+        ..plan
+    };
+    let e = run_bench(&other, &OfflineReasoner, &|_, _, _| {}).unwrap_err();
+    assert!(
+        matches!(e, EvalError::Mismatch { .. }) && e.to_string().contains("--fresh"),
+        "{e}"
+    );
+    let fresh = BenchPlan {
+        fresh: true,
+        ..other
+    };
+    let again = run_bench(&fresh, &OfflineReasoner, &|_, _, _| {}).unwrap();
+    assert_eq!(again.len(), 6);
     std::fs::remove_dir_all(&out).ok();
 }
 

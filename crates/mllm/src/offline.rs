@@ -271,7 +271,14 @@ pub fn plan_single_stage(task: &SingleStageTask) -> Value {
         waypoint_objects: task.waypoint_objects.clone(),
         scot: true,
     });
-    json!({"regions": scores["regions"], "region": best, "ranking": plan["ranking"], "waypoints": plan["waypoints"]})
+    // Already in the region: a one-step plan that stays put.
+    let steps = match plan["waypoints"].as_array() {
+        Some(a) if !a.is_empty() => plan["waypoints"].clone(),
+        _ => {
+            json!([{"coordinate": r.current_waypoint, "next_waypoints": [{"waypoint": r.current_waypoint, "objects": []}], "reason": "already in the region"}])
+        }
+    };
+    json!({"regions": scores["regions"], "region": best, "ranking": plan["ranking"], "waypoints": steps})
 }
 
 /// The baselines' user model from the person's schedule alone (historical data, no reading of
