@@ -442,7 +442,7 @@ pub fn parse_scenario(path: &Path, text: &str) -> Result<LoadedScenario, EvalErr
             ),
         ));
     }
-    if !(scenario.success_distance_m > 0.0) {
+    if scenario.success_distance_m.is_nan() || scenario.success_distance_m <= 0.0 {
         return Err(field(
             "success_distance_m",
             "success_distance_m",

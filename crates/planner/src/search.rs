@@ -835,7 +835,7 @@ pub fn run_search(
         history: Vec::new(),
         outcome: SearchOutcome::default(),
         hmm: None,
-        rng: ChaCha8Rng::seed_from_u64(cfg.seed ^ 0x5eed_0f_a11),
+        rng: ChaCha8Rng::seed_from_u64(cfg.seed ^ 0x5eed_fa11),
     };
     if s.names.is_empty() {
         s.outcome.error = Some("the waypoint map has no regions to search".into());
