@@ -4,6 +4,7 @@
 mod bench_cmd;
 mod mllm_cmd;
 mod search_cmd;
+mod survey_cmd;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -75,6 +76,8 @@ enum MllmCommand {
 enum MapCommand {
     /// Build the waypoint graph and its visual prompt (waypoint_map.png, graph.json, map.yaml/pgm).
     Build(Box<BuildArgs>),
+    /// Drive the mapping tour (lidar OG-SLAM, depth-camera S-SLAM) and build the maps from it.
+    Survey(Box<survey_cmd::SurveyArgs>),
     /// Print the summary of a built waypoint map.
     Show {
         /// Folder written by `map build`.
@@ -176,6 +179,7 @@ fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Map(MapCommand::Build(args)) => build(*args),
         Command::Map(MapCommand::Show { dir }) => show(&dir),
+        Command::Map(MapCommand::Survey(args)) => survey_cmd::run(*args),
         Command::Mllm(MllmCommand::Check(args)) => mllm_cmd::check(*args),
         Command::Search(args) => search_cmd::search(*args),
         Command::Methods => search_cmd::methods(),

@@ -37,6 +37,10 @@ pub struct SearchArgs {
     /// [default: modelled offline and for replays, measured for live models].
     #[arg(long)]
     pub reasoning_time: Option<String>,
+    /// Plan on this map instead of the true one: a folder written by `map survey` (the map the
+    /// robot built on its mapping tour) or `map build`. The world itself stays true.
+    #[arg(long)]
+    pub map_dir: Option<PathBuf>,
     /// The model to use.
     #[command(flatten)]
     pub mllm: MllmArgs,
@@ -100,7 +104,15 @@ pub fn search(args: SearchArgs) -> Result<()> {
     };
     let transcript = mllm_args.transcript.clone();
     let site = Site::build(&sc.env)?;
+    let plan_site = match &args.map_dir {
+        Some(d) => Some(
+            Site::from_bundle(d)
+                .with_context(|| format!("loading the planning map from {}", d.display()))?,
+        ),
+        None => None,
+    };
     let opts = RunOptions {
+        plan_site,
         method: args.method,
         seed: args.seed,
         view: parse_view(args.view.as_deref())?,

@@ -26,6 +26,7 @@ use crate::error::EvalError;
 use crate::scenario::{LoadedScenario, Place, ScheduleType};
 
 /// A building ready to search: grid, waypoint map and its picture.
+#[derive(Clone, Debug)]
 pub struct Site {
     /// Environment name.
     pub name: String,
@@ -40,6 +41,25 @@ pub struct Site {
 }
 
 impl Site {
+    /// A site from a folder written by `mllm-search map build` or `map survey` (graph.json,
+    /// map.yaml/pgm, waypoint_map.png): the robot's own map, for planning on it.
+    pub fn from_bundle(dir: &std::path::Path) -> Result<Arc<Site>, EvalError> {
+        let (grid, doc) = mllm_search_map::bundle::read_bundle(dir)?;
+        let graph = doc.graph();
+        let png_path = dir.join("waypoint_map.png");
+        let png = match std::fs::read(&png_path) {
+            Ok(b) => b,
+            Err(_) => render_png(&grid, &graph, &RenderOptions::default()),
+        };
+        Ok(Arc::new(Site {
+            name: doc.source.clone(),
+            grid,
+            graph,
+            doc,
+            png,
+        }))
+    }
+
     /// Builds the waypoint map of an environment with the default parameters.
     pub fn build(env: &Environment) -> Result<Arc<Site>, EvalError> {
         let res = if env.resolution > 0.0 {
@@ -85,6 +105,9 @@ pub struct RunOptions {
     pub max_reasks: u32,
     /// Modelled (deterministic) or measured reasoning time.
     pub reasoning: ReasoningTime,
+    /// The map the planners use, when it is not the true one (a map the robot built itself on
+    /// a mapping tour); the world and the robot's motion stay true.
+    pub plan_site: Option<Arc<Site>>,
 }
 
 impl Default for RunOptions {
@@ -95,6 +118,7 @@ impl Default for RunOptions {
             view: MapView::Text,
             max_reasks: 3,
             reasoning: ReasoningTime::Modelled,
+            plan_site: None,
         }
     }
 }
@@ -247,13 +271,14 @@ pub fn run_episode(
     } else {
         MapView::Text
     };
+    let plan = opts.plan_site.as_deref().unwrap_or(site);
     let inputs = SearchInputs {
-        doc: &site.doc,
-        grid: &site.grid,
+        doc: &plan.doc,
+        grid: &plan.grid,
         query: &s.query,
         appearance: &s.target.appearance,
         database: &database,
-        image: Some(&site.png),
+        image: Some(&plan.png),
         view,
     };
     let cfg = SearchConfig {

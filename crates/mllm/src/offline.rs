@@ -14,6 +14,7 @@
 //! - paths (Fig. 4, [`rank_paths`]), single-stage plans ([`plan_single_stage`]), the
 //!   baselines' user model ([`location_probabilities`]) and verification
 //!   ([`verify_attributes`]).
+//! - object detection for the OD-VLM ([`list_objects`]), from the simulator's ground truth.
 //!
 //! Token counts are estimates ([`estimate_tokens`]), so that the latency model and the reports
 //! see the size of each decision.
@@ -29,8 +30,9 @@ use crate::evidence::{region_evidence, times};
 use crate::rag::{Index, RagConfig, tokens};
 use crate::request::{MllmRequest, MllmResponse, Usage};
 use crate::task::{
-    Attributes, PathTask, ProbabilityTask, REGION_PROBABILITIES, REGION_SCORES, RegionScoringTask,
-    SINGLE_STAGE, SingleStageTask, VERIFY_PERSON, VerifyTask, WAYPOINT_PATH,
+    Attributes, DETECT_OBJECTS, DetectTask, PathTask, ProbabilityTask, REGION_PROBABILITIES,
+    REGION_SCORES, RegionScoringTask, SINGLE_STAGE, SingleStageTask, VERIFY_PERSON, VerifyTask,
+    WAYPOINT_PATH,
 };
 
 /// Minutes after which a searched region's recency score is back to full.
@@ -373,6 +375,23 @@ pub fn verify_attributes(task: &VerifyTask) -> Value {
     })
 }
 
+/// Object detection (the OD-VLM) from ground truth: the labels the simulator says are in view
+/// that are in the vocabulary, lower-cased, sorted and deduplicated. A perfect detector, not a
+/// model: it never sees the image.
+pub fn list_objects(task: &DetectTask) -> Value {
+    let norm = |s: &str| s.trim().to_lowercase();
+    let vocabulary: Vec<String> = task.vocabulary.iter().map(|v| norm(v)).collect();
+    let mut objects: Vec<String> = task
+        .labels_in_view
+        .iter()
+        .map(|l| norm(l))
+        .filter(|l| vocabulary.contains(l))
+        .collect();
+    objects.sort();
+    objects.dedup();
+    json!({ "objects": objects })
+}
+
 /// Token estimate for offline answers (about four characters per token), so that reports and
 /// the latency model see the size of each decision even without a tokenizer.
 pub fn estimate_tokens(text: &str) -> u64 {
@@ -423,6 +442,11 @@ impl Mllm for OfflineReasoner {
                     MllmError::Config(format!("verification task is malformed: {e}"))
                 })?;
                 verify_attributes(&t)
+            }
+            DETECT_OBJECTS => {
+                let t: DetectTask = serde_json::from_value(task.clone())
+                    .map_err(|e| MllmError::Config(format!("detection task is malformed: {e}")))?;
+                list_objects(&t)
             }
             other => {
                 return Err(MllmError::Config(format!(
@@ -666,5 +690,14 @@ mod tests {
         );
         assert_eq!(minutes("25:00"), None);
         assert_eq!(times("café: 07:15-07:45 é").0, vec![(435, 465)]);
+    }
+
+    #[test]
+    fn detection_lists_labels_in_view_that_the_vocabulary_has() {
+        let t = DetectTask {
+            labels_in_view: vec!["Chair".into(), "wall".into(), "bed".into(), "chair".into()],
+            vocabulary: vec!["bed".into(), "chair".into(), "sink".into()],
+        };
+        assert_eq!(list_objects(&t), json!({"objects": ["bed", "chair"]}));
     }
 }

@@ -178,3 +178,19 @@ pub struct VerifyTask {
     #[serde(default)]
     pub close: bool,
 }
+
+/// Purpose string of object-detection requests (the OD-VLM of section IV-A-1).
+pub const DETECT_OBJECTS: &str = "detect_objects";
+
+/// Inputs of the OD-VLM: which object labels the camera frame shows.
+///
+/// The MLLM is given only the image and the vocabulary; `labels_in_view` is ground truth from
+/// the simulator (the labels of the pixels it rendered), carried so that the offline stand-in
+/// can answer. It is never shown to a real model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DetectTask {
+    /// Ground truth: the labels the simulator knows are in view (what the offline stand-in reads).
+    pub labels_in_view: Vec<String>,
+    /// Object labels the map uses, suggested to the model (the offline stand-in answers only these).
+    pub vocabulary: Vec<String>,
+}
