@@ -42,6 +42,10 @@ pub struct BenchArgs {
     /// Discard earlier results in --out instead of resuming them.
     #[arg(long)]
     pub fresh: bool,
+    /// Plan on a map the robot built for an environment: ENV=DIR with DIR from `map survey`
+    /// (repeat for each environment).
+    #[arg(long, value_name = "ENV=DIR")]
+    pub map_dir: Vec<String>,
     /// How the map reaches the model: image, text or both [default: image for vision models].
     #[arg(long)]
     pub view: Option<String>,
@@ -101,7 +105,17 @@ pub fn bench(args: BenchArgs) -> Result<()> {
     let jobs = args
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(2, |n| n.get()));
+    let mut plan_maps = std::collections::BTreeMap::new();
+    for spec in &args.map_dir {
+        let Some((env, dir)) = spec.split_once('=') else {
+            bail!("--map-dir {spec:?}: expected ENV=DIR, e.g. hospital=out/survey-hospital");
+        };
+        let site = mllm_search_eval::runner::Site::from_bundle(std::path::Path::new(dir))
+            .with_context(|| format!("loading the planning map for {env} from {dir}"))?;
+        plan_maps.insert(env.to_string(), (PathBuf::from(dir), site));
+    }
     let plan = BenchPlan {
+        plan_maps,
         scenarios: &scenarios,
         methods: &methods,
         seeds: args.seeds,

@@ -35,6 +35,9 @@ pub struct BenchPlan<'a> {
     pub jobs: usize,
     /// Discard earlier results in `out` instead of resuming.
     pub fresh: bool,
+    /// Per environment name, the map the planners use instead of the true one (a surveyed
+    /// map), with the folder it came from.
+    pub plan_maps: BTreeMap<String, (PathBuf, Arc<Site>)>,
 }
 
 /// What must match for a folder's results to be resumed: the build, the backend and the run
@@ -47,6 +50,7 @@ fn manifest(plan: &BenchPlan, mllm: &dyn Mllm) -> serde_json::Value {
         "view": plan.options.view,
         "reasoning": plan.options.reasoning,
         "max_reasks": plan.options.max_reasks,
+        "plan_maps": plan.plan_maps.iter().map(|(e, (d, _))| (e.clone(), d.display().to_string())).collect::<BTreeMap<_, _>>(),
     })
 }
 
@@ -175,6 +179,7 @@ pub fn run_bench(
                 let opts = RunOptions {
                     method,
                     seed,
+                    plan_site: plan.plan_maps.get(&sc.env.name).map(|(_, s)| s.clone()),
                     ..plan.options.clone()
                 };
                 let (record, trace) = run_episode(sc, site, mllm, &opts)?;

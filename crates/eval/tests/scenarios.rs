@@ -757,6 +757,7 @@ fn a_killed_bench_resumes_to_the_same_results() {
         pictures: false,
         jobs: 2,
         fresh: false,
+        plan_maps: Default::default(),
     };
     let calls = std::sync::atomic::AtomicUsize::new(0);
     let progress = |done: usize, total: usize, _: &EpisodeRecord| {
