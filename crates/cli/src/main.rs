@@ -34,7 +34,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Waypoint maps: build one from an environment or a ROS map, or show one.
+    /// Waypoint maps: build one from an environment or a ROS map, survey one with the robot's sensors, or show one.
     #[command(subcommand)]
     Map(MapCommand),
     /// Model endpoints: check that one answers region-scoring requests properly.
@@ -46,7 +46,7 @@ enum Command {
     Bench(Box<bench_cmd::BenchArgs>),
     /// List the methods (`--method` names) with one line each.
     Methods,
-    /// Check scenario files: every field, region, object and time; exit 1 on the first bad file.
+    /// Check scenario files: every field, region, object and time; exit 1 if any is bad.
     Validate {
         /// Scenario YAML files or folders of them.
         #[arg(required = true)]
