@@ -10,7 +10,7 @@ use crate::error::MapError;
 use crate::floorplan::EnvObject;
 use crate::grid::{GridGeometry, OccupancyGrid};
 use crate::polygon::Polygon;
-use crate::regions::{Region, region_at};
+use crate::regions::{Region, closest_region};
 use crate::ros::{load_map, save_map};
 use crate::tmg::{BuildSummary, Edge, TmgParams, Waypoint, WaypointGraph};
 use crate::wvpg::{RenderOptions, render_waypoint_map};
@@ -101,7 +101,7 @@ impl GraphDocument {
             .iter()
             .map(|o| ObjectDoc {
                 object: o.clone(),
-                region: region_at(&graph.regions, o.x, o.y).map(|i| graph.regions[i].id.clone()),
+                region: closest_region(&graph.regions, o.x, o.y).map(|i| graph.regions[i].id.clone()),
             })
             .collect();
         GraphDocument {

@@ -48,6 +48,48 @@ pub fn region_at(regions: &[Region], x: f64, y: f64) -> Option<usize> {
     regions.iter().position(|r| r.contains(x, y))
 }
 
+/// How far outside every region an object may be and still be assigned to the closest one:
+/// enough for things on a region's walls (an elevator door, a painting), not for things in
+/// rooms no region covers (a restroom's sink).
+pub const NEAREST_REGION_M: f64 = 1.0;
+
+/// The region an object belongs to in O_r: the one containing the point, else the closest
+/// region within [`NEAREST_REGION_M`] (distance to its polygons' edges), else none.
+///
+/// ```
+/// use mllm_search_map::polygon::Polygon;
+/// use mllm_search_map::regions::{Region, closest_region};
+/// let r = |id: &str, x0: f64| Region { id: id.into(), name: id.into(), description: String::new(), polygons: vec![Polygon::rect(x0, 0.0, x0 + 4.0, 4.0)] };
+/// let regions = [r("a", 0.0), r("b", 10.0)];
+/// assert_eq!(closest_region(&regions, 2.0, 2.0), Some(0));
+/// assert_eq!(closest_region(&regions, 4.5, 2.0), Some(0)); // on a's wall
+/// assert_eq!(closest_region(&regions, 7.0, 2.0), None); // between, far from both
+/// ```
+pub fn closest_region(regions: &[Region], x: f64, y: f64) -> Option<usize> {
+    if let Some(i) = region_at(regions, x, y) {
+        return Some(i);
+    }
+    regions
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let d = r
+                .polygons
+                .iter()
+                .flat_map(|p| {
+                    p.points
+                        .iter()
+                        .zip(p.points.iter().cycle().skip(1))
+                        .map(|(a, b)| crate::floorplan::point_segment_distance((x, y), *a, *b))
+                })
+                .fold(f64::INFINITY, f64::min);
+            (i, d)
+        })
+        .filter(|&(_, d)| d <= NEAREST_REGION_M)
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(i, _)| i)
+}
+
 #[derive(Deserialize)]
 struct RegionFile {
     schema_version: Option<u32>,
