@@ -101,7 +101,8 @@ impl GraphDocument {
             .iter()
             .map(|o| ObjectDoc {
                 object: o.clone(),
-                region: closest_region(&graph.regions, o.x, o.y).map(|i| graph.regions[i].id.clone()),
+                region: closest_region(&graph.regions, o.x, o.y)
+                    .map(|i| graph.regions[i].id.clone()),
             })
             .collect();
         GraphDocument {
