@@ -40,6 +40,9 @@ pub struct Person {
     pub route: VecDeque<(f64, f64)>,
     /// Stay being carried out.
     pub stay: Option<usize>,
+    /// When they next shift to another spot of the region they stay in (seconds since
+    /// midnight): people at a stay do not stand still for an hour.
+    pub next_shift_s: f64,
 }
 
 impl Person {
@@ -57,6 +60,7 @@ impl Person {
             body: Pedestrian::new(pos),
             route: VecDeque::new(),
             stay: None,
+            next_shift_s: f64::INFINITY,
         }
     }
 

@@ -3,8 +3,8 @@
 
 use mllm_search_map::bundle::GraphDocument;
 use mllm_search_map::grid::OccupancyGrid;
-use rand::SeedableRng;
 use rand::rngs::ChaCha8Rng;
+use rand::{RngExt, SeedableRng};
 
 use crate::person::{Person, pick_spot};
 use crate::social_force::{Body, SocialForceParams, step};
@@ -28,6 +28,9 @@ pub struct World {
     rng: ChaCha8Rng,
     adjacency: Vec<Vec<(usize, u64)>>,
     nav: NavGrid,
+    /// Range of seconds between a staying person's moves to another spot of the same region
+    /// (near the same kind of object when the stay names one); (0, 0) keeps them still.
+    pub shift_every_s: (f64, f64),
 }
 
 /// A grid of where a body fits, for routing people along the floor: the waypoint graph's edges
@@ -150,6 +153,7 @@ impl World {
             rng: ChaCha8Rng::seed_from_u64(seed),
             adjacency,
             nav,
+            shift_every_s: (240.0, 600.0),
         }
     }
 
@@ -212,8 +216,19 @@ impl World {
         let minute = self.time_s / 60.0;
         for i in 0..self.people.len() {
             let stay = self.people[i].itinerary.stay_at(minute);
-            if stay != self.people[i].stay {
+            let settled = self.people[i].route.len() <= 1;
+            let shift = stay.is_some()
+                && stay == self.people[i].stay
+                && settled
+                && self.time_s >= self.people[i].next_shift_s;
+            if stay != self.people[i].stay || shift {
                 self.people[i].stay = stay;
+                let (lo, hi) = self.shift_every_s;
+                self.people[i].next_shift_s = if hi > 0.0 {
+                    self.time_s + self.rng.random_range(lo..hi.max(lo + 1.0))
+                } else {
+                    f64::INFINITY
+                };
                 if let Some(s) = stay {
                     let st = self.people[i].itinerary.0[s].clone();
                     if let Some(spot) =
