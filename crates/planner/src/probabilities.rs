@@ -6,7 +6,7 @@ use mllm_search_mllm::task::{ProbabilityTask, REGION_PROBABILITIES};
 use mllm_search_mllm::{MllmRequest, PngImage};
 use serde_json::{Value, json};
 
-use crate::region::{MapView, REGION_SYSTEM};
+use crate::region::{MapView, REGION_SYSTEM, context_text};
 
 /// The prompt text, with `{placeholders}`.
 pub const PROBABILITY_PROMPT: &str = include_str!("../../../prompts/probabilities.txt");
@@ -35,11 +35,7 @@ pub fn probability_request(
     view: MapView,
     image: Option<&[u8]>,
 ) -> MllmRequest {
-    let ctx = if context.is_empty() {
-        "Relevant database entries: none.".to_string()
-    } else {
-        format!("Relevant database entries:\n- {}", context.join("\n- "))
-    };
+    let ctx = context_text(context);
     let user = PROBABILITY_PROMPT
         .replace("{time}", time)
         .replace("{later_time}", later_time)

@@ -74,6 +74,28 @@ impl RegionVariant {
     }
 }
 
+/// The retrieved context Q'_db as the prompts write it.
+pub(crate) fn context_text(context: &[String]) -> String {
+    if context.is_empty() {
+        "Relevant database entries: none.".to_string()
+    } else {
+        format!("Relevant database entries:\n- {}", context.join("\n- "))
+    }
+}
+
+/// The search history H as the prompts write it.
+pub(crate) fn history_text(history: &[Visit]) -> String {
+    if history.is_empty() {
+        "none yet".to_string()
+    } else {
+        history
+            .iter()
+            .map(|v| format!("{} at {}", v.region, v.time))
+            .collect::<Vec<_>>()
+            .join("; ")
+    }
+}
+
 /// System prompt of the region planner.
 pub const REGION_SYSTEM: &str = "You are the planning module of a mobile robot that searches a building for a person. Answer with JSON only.";
 
@@ -231,20 +253,8 @@ pub fn region_request_for(
 ) -> MllmRequest {
     let task = region_task(inp, variant);
     let names: Vec<String> = task.regions.iter().map(|r| r.name.clone()).collect();
-    let context = if inp.context.is_empty() {
-        "Relevant database entries: none.".to_string()
-    } else {
-        format!("Relevant database entries:\n- {}", inp.context.join("\n- "))
-    };
-    let history = if inp.history.is_empty() {
-        "none yet".to_string()
-    } else {
-        inp.history
-            .iter()
-            .map(|v| format!("{} at {}", v.region, v.time))
-            .collect::<Vec<_>>()
-            .join("; ")
-    };
+    let context = context_text(inp.context);
+    let history = history_text(inp.history);
     let objects = task
         .regions
         .iter()

@@ -13,8 +13,8 @@ use mllm_search_mllm::{MllmRequest, PngImage};
 use serde_json::{Value, json};
 
 use crate::region::{
-    MapView, REGION_SYSTEM, RegionInputs, RegionVariant, check_region_answer, region_schema,
-    region_task,
+    MapView, REGION_SYSTEM, RegionInputs, RegionVariant, check_region_answer, context_text,
+    history_text, region_schema, region_task,
 };
 use crate::waypoint::{check_plan, plan_waypoints, waypoint_schema};
 
@@ -41,20 +41,8 @@ pub fn single_stage_request(
         .filter(|o| on_paths.contains(&o.waypoint) && !o.objects.is_empty())
         .cloned()
         .collect();
-    let context = if inp.context.is_empty() {
-        "Relevant database entries: none.".to_string()
-    } else {
-        format!("Relevant database entries:\n- {}", inp.context.join("\n- "))
-    };
-    let history = if inp.history.is_empty() {
-        "none yet".to_string()
-    } else {
-        inp.history
-            .iter()
-            .map(|v| format!("{} at {}", v.region, v.time))
-            .collect::<Vec<_>>()
-            .join("; ")
-    };
+    let context = context_text(inp.context);
+    let history = history_text(inp.history);
     let objects_text = regions
         .regions
         .iter()

@@ -13,7 +13,7 @@ use mllm_search_mllm::task::{CandidatePath, PathTask, WAYPOINT_PATH, WaypointObj
 use mllm_search_mllm::{Mllm, MllmError, MllmRequest, PngImage};
 use serde_json::{Value, json};
 
-use crate::region::{MapView, REGION_SYSTEM};
+use crate::region::{MapView, REGION_SYSTEM, context_text};
 
 /// The Fig. 4 text prompt, with `{placeholders}`.
 pub const WAYPOINT_PROMPT: &str = include_str!("../../../prompts/waypoint_planner.txt");
@@ -237,11 +237,7 @@ pub fn waypoint_request(
         })
         .collect::<Vec<_>>()
         .join("\n");
-    let context = if inp.context.is_empty() {
-        "Relevant database entries: none.".to_string()
-    } else {
-        format!("Relevant database entries:\n- {}", inp.context.join("\n- "))
-    };
+    let context = context_text(inp.context);
     let map = match view {
         MapView::Image => {
             "The attached image is the waypoint map with numbered waypoints and region labels.\n"
