@@ -216,103 +216,63 @@ pub fn survey(
         .unwrap_or_else(|| vec![from, *w]);
         route.extend(path.into_iter().skip(1));
     }
-    let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
     let start = pos(route[0]);
-    let mut truth_pose = Pose {
+    let start_pose = Pose {
         x: start.0,
         y: start.1,
         theta: 0.0,
     };
-    let mut slam = OgSlam::new(truth.geometry, truth_pose, cfg.slam);
+    let mut drive = Drive {
+        scene: &scene,
+        cfg,
+        truth: start_pose,
+        last: start_pose,
+        slam: OgSlam::new(truth.geometry, start_pose, cfg.slam),
+        rng: ChaCha8Rng::seed_from_u64(cfg.seed),
+        trajectory: Vec::new(),
+        scans: 0,
+    };
     let mut semantic = SemanticMap::new(truth.geometry, scene.labels.clone(), 0.1, 2.5);
     // The same frames without free-space clearing: what the camera saw at all, for scoring.
     let mut raw = semantic.clone();
     raw.clear_free_space = false;
-    let mut last_scan_pose = truth_pose;
-    let mut trajectory = Vec::new();
     let mut looks: Vec<(crate::depth_camera::Frame, Scan, Pose)> = Vec::new();
-    let (mut scans, mut frames, mut driven) = (0usize, 0usize, 0.0f64);
-    let take_scan = |truth_pose: Pose,
-                     slam: &mut OgSlam,
-                     last: &mut Pose,
-                     rng: &mut ChaCha8Rng,
-                     trajectory: &mut Vec<(Pose, Pose)>| {
-        let s = scan(&scene, truth_pose, &[], &cfg.lidar, rng);
-        let odo = noisy_motion(relative(*last, truth_pose), &cfg.odometry, rng);
-        slam.update(odo, &s);
-        *last = truth_pose;
-        trajectory.push((truth_pose, slam.pose));
-    };
-    take_scan(
-        truth_pose,
-        &mut slam,
-        &mut last_scan_pose,
-        &mut rng,
-        &mut trajectory,
-    );
-    scans += 1;
+    let (mut frames, mut driven) = (0usize, 0.0f64);
+    drive.scan_here();
     for (k, w) in route.iter().enumerate().skip(1) {
         let target = pos(*w);
         // Turn toward the next waypoint, then drive to it, scanning on the way.
-        let heading = (target.1 - truth_pose.y).atan2(target.0 - truth_pose.x);
-        let turn = wrap(heading - truth_pose.theta);
-        let steps = (turn.abs() / cfg.scan_every_rad).ceil().max(1.0) as usize;
-        for _ in 0..steps {
-            truth_pose.theta = wrap(truth_pose.theta + turn / steps as f64);
-            take_scan(
-                truth_pose,
-                &mut slam,
-                &mut last_scan_pose,
-                &mut rng,
-                &mut trajectory,
-            );
-            scans += 1;
-        }
-        let dist = (target.0 - truth_pose.x).hypot(target.1 - truth_pose.y);
-        let steps = (dist / cfg.scan_every_m).ceil().max(1.0) as usize;
-        for _ in 0..steps {
-            truth_pose = compose(truth_pose, (dist / steps as f64, 0.0, 0.0));
-            take_scan(
-                truth_pose,
-                &mut slam,
-                &mut last_scan_pose,
-                &mut rng,
-                &mut trajectory,
-            );
-            scans += 1;
-        }
+        let heading = (target.1 - drive.truth.y).atan2(target.0 - drive.truth.x);
+        drive.turn(wrap(heading - drive.truth.theta));
+        let dist = (target.0 - drive.truth.x).hypot(target.1 - drive.truth.y);
+        drive.forward(dist);
         driven += dist;
         // Look around with the camera at first visits.
         let first_visit = route[..k].iter().all(|v| v != w);
         if first_visit && cfg.look_every > 0 && k % cfg.look_every == 0 {
             for _ in 0..cfg.headings.max(1) {
+                let here = drive.truth;
                 let frame = render(
                     &scene,
-                    truth_pose,
+                    here,
                     &[],
                     &cfg.camera,
                     &cfg.depth_noise,
-                    &mut rng,
+                    &mut drive.rng,
                 );
-                let s = scan(&scene, truth_pose, &[], &cfg.lidar, &mut rng);
-                looks.push((frame, s, slam.pose));
+                let s = scan(&scene, here, &[], &cfg.lidar, &mut drive.rng);
+                looks.push((frame, s, drive.slam.pose));
                 frames += 1;
-                let turn = std::f64::consts::TAU / cfg.headings.max(1) as f64;
-                let steps = (turn / cfg.scan_every_rad).ceil().max(1.0) as usize;
-                for _ in 0..steps {
-                    truth_pose.theta = wrap(truth_pose.theta + turn / steps as f64);
-                    take_scan(
-                        truth_pose,
-                        &mut slam,
-                        &mut last_scan_pose,
-                        &mut rng,
-                        &mut trajectory,
-                    );
-                    scans += 1;
-                }
+                drive.turn(std::f64::consts::TAU / cfg.headings.max(1) as f64);
             }
         }
     }
+    let Drive {
+        mut slam,
+        trajectory,
+        scans,
+        ..
+    } = drive;
     // The semantic pass: each camera frame at its pose localised in the finished map (the
     // online estimate drifts while the map grows; the finished map is what the planners use).
     let vocabulary = scene.labels.clone();
@@ -406,6 +366,53 @@ pub fn survey(
         trajectory,
         figures,
     })
+}
+
+/// The robot on its tour: its true pose, the SLAM estimate, and the scans it takes as it
+/// turns and drives.
+struct Drive<'a> {
+    scene: &'a Scene,
+    cfg: &'a SurveyConfig,
+    truth: Pose,
+    last: Pose,
+    slam: OgSlam,
+    rng: ChaCha8Rng,
+    trajectory: Vec<(Pose, Pose)>,
+    scans: usize,
+}
+
+impl Drive<'_> {
+    /// A scan at the true pose, fed to SLAM with the noisy odometry since the last one.
+    fn scan_here(&mut self) {
+        let s = scan(self.scene, self.truth, &[], &self.cfg.lidar, &mut self.rng);
+        let odo = noisy_motion(
+            relative(self.last, self.truth),
+            &self.cfg.odometry,
+            &mut self.rng,
+        );
+        self.slam.update(odo, &s);
+        self.last = self.truth;
+        self.trajectory.push((self.truth, self.slam.pose));
+        self.scans += 1;
+    }
+
+    /// Turns on the spot by `angle`, scanning every `scan_every_rad`.
+    fn turn(&mut self, angle: f64) {
+        let steps = (angle.abs() / self.cfg.scan_every_rad).ceil().max(1.0) as usize;
+        for _ in 0..steps {
+            self.truth.theta = wrap(self.truth.theta + angle / steps as f64);
+            self.scan_here();
+        }
+    }
+
+    /// Drives straight ahead by `dist`, scanning every `scan_every_m`.
+    fn forward(&mut self, dist: f64) {
+        let steps = (dist / self.cfg.scan_every_m).ceil().max(1.0) as usize;
+        for _ in 0..steps {
+            self.truth = compose(self.truth, (dist / steps as f64, 0.0, 0.0));
+            self.scan_here();
+        }
+    }
 }
 
 /// Free cells 8-connected to `start` in `grid`.
