@@ -2,15 +2,13 @@
 //! without a score or without scores, the plain waypoint prompt, the single-stage plan with its
 //! checks, and the method names.
 
-use std::sync::Mutex;
-
 use mllm_search_map::bundle::GraphDocument;
 use mllm_search_map::floorplan::Environment;
 use mllm_search_map::tmg::{TmgParams, WaypointGraph, build_waypoint_graph};
+use mllm_search_mllm::MllmError;
 use mllm_search_mllm::ask::ask;
 use mllm_search_mllm::offline::OfflineReasoner;
 use mllm_search_mllm::task::{RegionRoute, Visit};
-use mllm_search_mllm::{Mllm, MllmError, MllmRequest, MllmResponse, Usage};
 use mllm_search_planner::method::Method;
 use mllm_search_planner::region::{
     MapView, RegionInputs, RegionVariant, check_region_answer_for, region_request,
@@ -21,6 +19,9 @@ use mllm_search_planner::waypoint::{
     WaypointInputs, candidate_paths, object_waypoints, waypoint_request,
 };
 use serde_json::json;
+
+mod common;
+use common::Scripted;
 
 fn hospital() -> (WaypointGraph, GraphDocument) {
     let env = Environment::builtin("hospital").unwrap();
@@ -51,42 +52,6 @@ fn inputs<'a>(
         context,
         current_waypoint: 1,
         history,
-    }
-}
-
-/// Answers from a script, one text per call (the last repeats); counts calls.
-struct Scripted(Mutex<Vec<String>>, Mutex<u32>);
-
-impl Scripted {
-    fn new(answers: &[String]) -> Scripted {
-        Scripted(Mutex::new(answers.to_vec()), Mutex::new(0))
-    }
-    fn calls(&self) -> u32 {
-        *self.1.lock().unwrap()
-    }
-}
-
-impl Mllm for Scripted {
-    fn name(&self) -> String {
-        "scripted".into()
-    }
-    fn takes_images(&self) -> bool {
-        false
-    }
-    fn complete(&self, _: &MllmRequest) -> Result<MllmResponse, MllmError> {
-        *self.1.lock().unwrap() += 1;
-        let mut s = self.0.lock().unwrap();
-        let text = if s.len() > 1 {
-            s.remove(0)
-        } else {
-            s[0].clone()
-        };
-        Ok(MllmResponse {
-            text,
-            usage: Usage::default(),
-            latency_ms: 0.0,
-            model: "scripted".into(),
-        })
     }
 }
 

@@ -2,19 +2,19 @@
 //! reasoner's ranked plan, and the eq. 9 feasibility loop with answers that name a non-edge or
 //! a waypoint that does not exist, down to the fallback to the shortest path.
 
-use std::sync::Mutex;
-
 use mllm_search_map::bundle::GraphDocument;
 use mllm_search_map::floorplan::Environment;
 use mllm_search_map::tmg::{TmgParams, WaypointGraph, build_waypoint_graph};
 use mllm_search_mllm::offline::OfflineReasoner;
-use mllm_search_mllm::{Mllm, MllmError, MllmRequest, MllmResponse, Usage};
 use mllm_search_planner::region::MapView;
 use mllm_search_planner::waypoint::{
     WaypointInputs, candidate_paths, check_plan, object_waypoints, plan_path, plan_waypoints,
     waypoint_request,
 };
 use serde_json::json;
+
+mod common;
+use common::Scripted;
 
 fn hospital() -> (
     mllm_search_map::grid::OccupancyGrid,
@@ -26,32 +26,6 @@ fn hospital() -> (
     let graph = build_waypoint_graph(&grid, &env.regions, &TmgParams::default()).unwrap();
     let doc = GraphDocument::new("environment hospital", &graph, &env.objects);
     (grid, graph, doc)
-}
-
-/// Answers from a script, one text per call (the last repeats).
-struct Scripted(Mutex<Vec<String>>);
-
-impl Mllm for Scripted {
-    fn name(&self) -> String {
-        "scripted".into()
-    }
-    fn takes_images(&self) -> bool {
-        false
-    }
-    fn complete(&self, _: &MllmRequest) -> Result<MllmResponse, MllmError> {
-        let mut s = self.0.lock().unwrap();
-        let text = if s.len() > 1 {
-            s.remove(0)
-        } else {
-            s[0].clone()
-        };
-        Ok(MllmResponse {
-            text,
-            usage: Usage::default(),
-            latency_ms: 0.0,
-            model: "scripted".into(),
-        })
-    }
 }
 
 fn plan_json(path: &[usize]) -> String {
@@ -184,13 +158,13 @@ fn infeasible_plans_are_re_planned_then_fall_back() {
     let e = check(&serde_json::from_str(&plan_json(&missing)).unwrap()).unwrap_err();
     assert!(e.contains("9999") && e.contains("does not exist"), "{e}");
     // A non-edge, then a feasible plan: one re-plan.
-    let m = Scripted(Mutex::new(vec![plan_json(&non_edge), plan_json(&good)]));
+    let m = Scripted::new(&[plan_json(&non_edge), plan_json(&good)]);
     let d = plan_path(&m, &req, &graph, &inp, 3).unwrap();
     assert!(!d.fell_back);
     assert_eq!(d.answer.as_ref().unwrap().reasks, 1);
     assert_eq!(d.path, good);
     // Never feasible: the shortest path after the bound, and it says so.
-    let m = Scripted(Mutex::new(vec![plan_json(&missing)]));
+    let m = Scripted::new(&[plan_json(&missing)]);
     let d = plan_path(&m, &req, &graph, &inp, 2).unwrap();
     assert!(d.fell_back);
     assert_eq!(d.path, paths[0].waypoints);
